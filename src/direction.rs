@@ -1,0 +1,73 @@
+//! Private helpers that turn a vector into a unit direction without losing precision,
+//! overflowing or inventing a direction.
+//!
+//! `v / ‖v‖` is computed directly when `‖v‖²` is a normal, finite number. When the squares
+//! underflow (‖v‖ below about 1e-19 in f32) or overflow (above about 1e19), `v` is first
+//! divided by its largest component, which is exact in direction, so any finite non-zero
+//! vector gets its true direction. A zero vector gives zero (no direction), NaN gives NaN.
+
+use super::real::{Real, Vec3};
+use crate::math;
+
+/// Below this, `‖v‖²` may have lost bits to underflow: take the scaled path.
+const TINY: Real = Real::MIN_POSITIVE / Real::EPSILON;
+
+/// `(‖v‖, v / ‖v‖)`, or `(0, 0)` for the zero vector; NaN in, NaN out.
+#[inline]
+pub(crate) fn length_and_unit(v: Vec3) -> (Real, Vec3) {
+    let len2 = v.length_squared();
+    if (TINY..Real::INFINITY).contains(&len2) {
+        let len = math::sqrt(len2);
+        (len, v / len)
+    } else {
+        length_and_unit_scaled(v)
+    }
+}
+
+/// `v / ‖v‖`, or zero for the zero vector; NaN in, NaN out.
+#[inline]
+pub(crate) fn unit_or_zero(v: Vec3) -> Vec3 {
+    length_and_unit(v).1
+}
+
+/// The slow, exact-in-direction path for tiny, huge, zero, infinite and NaN vectors.
+#[cold]
+fn length_and_unit_scaled(v: Vec3) -> (Real, Vec3) {
+    if v.is_nan() {
+        return (Real::NAN, Vec3::splat(Real::NAN));
+    }
+    let m = v.abs().max_element();
+    if m == 0.0 {
+        return (0.0, Vec3::ZERO);
+    }
+    // Dividing by the largest |component| puts it at exactly ±1: no under- or overflow
+    // below. For an infinite component this gives NaN (no single direction), documented.
+    let u = v / m;
+    let len_u = math::sqrt(u.length_squared());
+    (m * len_u, u / len_u)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn exact_on_axis_and_pythagorean_vectors() {
+        assert_eq!(length_and_unit(Vec3::new(3.0, 0.0, 4.0)), (5.0, Vec3::new(0.6, 0.0, 0.8)));
+        assert_eq!(length_and_unit(Vec3::new(0.0, -2.0, 0.0)), (2.0, Vec3::NEG_Y));
+    }
+
+    #[test]
+    fn tiny_and_huge_keep_their_direction() {
+        let s = Real::MIN_POSITIVE; // squares underflow to zero
+        assert_eq!(unit_or_zero(Vec3::new(3.0 * s, 0.0, 4.0 * s)), Vec3::new(0.6, 0.0, 0.8));
+        let h = Real::MAX / 8.0; // squares overflow to infinity
+        assert_eq!(unit_or_zero(Vec3::new(3.0 * h, 4.0 * h, 0.0)), Vec3::new(0.6, 0.8, 0.0));
+    }
+
+    #[test]
+    fn zero_gives_zero_and_nan_gives_nan() {
+        assert_eq!(length_and_unit(Vec3::ZERO), (0.0, Vec3::ZERO));
+        assert!(unit_or_zero(Vec3::new(0.0, Real::NAN, 0.0)).is_nan());
+    }
+}

@@ -1,0 +1,83 @@
+//! Classic shading mathematics: the ambient, Lambert, Phong and Blinn-Phong terms, linear
+//! RGB, lights and the sum over lights, as pure `no_std` functions on [`glam`] vectors.
+//!
+//! ```
+//! use phong::{Light, Lighting, Material, Rgb, Viewer, srgb::Srgb8};
+//! use glam::Vec3;
+//!
+//! let lights = [Light::directional(Vec3::new(1.0, 1.0, 1.0), Rgb::WHITE)];
+//! let scene = Lighting::new(Rgb::splat(0.1), &lights, Viewer::Infinite(Vec3::Z));
+//! let plastic = Material::new(Rgb::splat(0.2), Rgb::new(0.8, 0.1, 0.1), Rgb::splat(0.5), 50.0)?;
+//!
+//! let c = scene.shade(&plastic, Vec3::ZERO, Vec3::Z); // linear, HDR
+//! // By hand: N·L = 1/√3 ≈ 0.57735, N·H = (1 + 1/√3)/‖L + V‖ ≈ 0.88807, 0.88807^50 ≈ 0.00264.
+//! // r = 0.1·0.2 + 0.8·0.57735 + 0.5·0.00264 ≈ 0.48320; g = b ≈ 0.07906.
+//! assert!((c.r - 0.48320).abs() < 1e-4 && (c.g - 0.07906).abs() < 1e-4);
+//! let pixel = Srgb8::from_linear(c); // encode once, at the edge: 255·0.72420, 255·0.31150
+//! assert_eq!(pixel, Srgb8::new(185, 79, 79));
+//! # Ok::<(), phong::MaterialError>(())
+//! ```
+//!
+//! # The model
+//! The seed document's illumination equation, per point and per colour channel:
+//!
+//! `I = ke + Ia ⊙ ka + Σᵢ fᵢ·Iᵢ ⊙ (kd·max(N·Lᵢ, 0) + ks·lobe(N, Lᵢ, V))`
+//!
+//! with `lobe` either Phong's `max(R·V, 0)^n` or Blinn's `max(N·H, 0)^n`, both 0 where
+//! `N·Lᵢ ≤ 0`. The terms are in [`reflection`]; [`Lighting::shade`] sums them over the
+//! lights of a scene, with each light's attenuation and spot factor `fᵢ`.
+//!
+//! # Conventions
+//! - **Directions point away from the surface.** `N` is the outward normal, `L` points
+//!   from the surface toward the light, `V` from the surface toward the viewer. (glam's
+//!   `reflect` takes the incident direction, so `R = (-L).reflect(N)`.)
+//! - **Unit length.** The normal passed to [`Lighting::shade`] and the `n`, `l`, `v`
+//!   arguments of the [`reflection`] functions must be unit vectors. Light and viewer
+//!   directions given to constructors ([`Light::directional`], [`Light::with_spot`],
+//!   [`Viewer::Infinite`] through [`Lighting::new`]) may have any length: they are
+//!   normalised once, there. Positions are in any one space (world or eye) of your choice.
+//! - **Linear colour.** All colours ([`Rgb`]) are linear RGB: light adds and scales
+//!   linearly only there. sRGB ([`srgb::Srgb8`]) is for the edges: decode inputs, encode
+//!   the result. The types cannot be mixed by accident.
+//! - **Angles** are in radians (the spot cutoff; OpenGL uses degrees).
+//! - **Total functions.** Every term returns a value in [0, 1] for every finite input,
+//!   and nothing panics. NaN inputs give NaN results (details per function).
+//!
+//! # Reflection model vs. shading scheme
+//! *Phong reflection* (this crate's [`reflection::phong`]) is a lighting formula;
+//! *Phong shading* is a way of interpolating normals across a triangle before applying a
+//! formula. They share a name and nothing else; this crate keeps them in separate modules.
+//!
+//! # Precision
+//! The crate root is f32. [`f64`](mod@f64) is the same API in f64, compiled from the same
+//! sources: the numerical reference to check f32 results against.
+//!
+//! # Features
+//! - `std` (default): maths from `std`.
+//! - `libm`: maths from the [`libm`](https://docs.rs/libm) crate, for targets without
+//!   `std` (build with `--no-default-features --features libm`). When both are on, `libm`
+//!   is used, as glam does. One of the two is required.
+//! - `approx`: [`approx`](https://docs.rs/approx) 0.5's `AbsDiffEq`, `RelativeEq` and
+//!   `UlpsEq` for [`Rgb`] (the version glam's own `approx` support uses).
+//!
+//! The crate is `#![no_std]` unless `std` is on, never allocates (lights come in as a
+//! slice), and contains no `unsafe` code.
+
+#![cfg_attr(not(feature = "std"), no_std)]
+#![cfg_attr(docsrs, feature(doc_cfg))]
+#![allow(clippy::duplicate_mod, reason = "phong::f64 compiles the same precision-generic sources again, by design")]
+
+#[cfg(not(any(feature = "std", feature = "libm")))]
+compile_error!(
+    "phong needs a maths backend: enable the `std` feature (the default) or the `libm` feature \
+     (for no_std targets: `--no-default-features --features libm`)"
+);
+
+mod lobe;
+mod math;
+mod single;
+
+pub mod f64;
+pub mod srgb;
+
+pub use single::*;

@@ -1,0 +1,114 @@
+//! Private maths shim: the one place that chooses the floating-point backend.
+//!
+//! Call sites write `math::sqrt(x)` or `math::powf(x, n)` for either precision and never
+//! care which backend runs. With the `libm` feature the `libm` crate is used (also when
+//! `std` is on, exactly as glam decides, so glam and this crate always agree); otherwise
+//! the `std` methods are used. Results of the two backends may differ by an ulp in
+//! `powf`, so tests never compare them bit for bit.
+
+/// Transcendental functions of one precision, backed by std or libm.
+pub(crate) trait Float: Copy {
+    /// Square root, correctly rounded in both backends.
+    fn sqrt(self) -> Self;
+    /// `self^e`, IEEE 754 `pow` semantics (`x^0 = 1` for every `x`).
+    fn powf(self, e: Self) -> Self;
+    /// Cosine of an angle in radians.
+    fn cos(self) -> Self;
+}
+
+#[cfg(feature = "libm")]
+impl Float for f32 {
+    #[inline(always)]
+    fn sqrt(self) -> f32 {
+        libm::sqrtf(self)
+    }
+    #[inline(always)]
+    fn powf(self, e: f32) -> f32 {
+        libm::powf(self, e)
+    }
+    #[inline(always)]
+    fn cos(self) -> f32 {
+        libm::cosf(self)
+    }
+}
+
+#[cfg(feature = "libm")]
+impl Float for f64 {
+    #[inline(always)]
+    fn sqrt(self) -> f64 {
+        libm::sqrt(self)
+    }
+    #[inline(always)]
+    fn powf(self, e: f64) -> f64 {
+        libm::pow(self, e)
+    }
+    #[inline(always)]
+    fn cos(self) -> f64 {
+        libm::cos(self)
+    }
+}
+
+#[cfg(all(feature = "std", not(feature = "libm")))]
+impl Float for f32 {
+    #[inline(always)]
+    fn sqrt(self) -> f32 {
+        f32::sqrt(self)
+    }
+    #[inline(always)]
+    fn powf(self, e: f32) -> f32 {
+        f32::powf(self, e)
+    }
+    #[inline(always)]
+    fn cos(self) -> f32 {
+        f32::cos(self)
+    }
+}
+
+#[cfg(all(feature = "std", not(feature = "libm")))]
+impl Float for f64 {
+    #[inline(always)]
+    fn sqrt(self) -> f64 {
+        f64::sqrt(self)
+    }
+    #[inline(always)]
+    fn powf(self, e: f64) -> f64 {
+        f64::powf(self, e)
+    }
+    #[inline(always)]
+    fn cos(self) -> f64 {
+        f64::cos(self)
+    }
+}
+
+/// Square root through the selected backend.
+#[inline(always)]
+pub(crate) fn sqrt<T: Float>(x: T) -> T {
+    x.sqrt()
+}
+
+/// `x^e` through the selected backend.
+#[inline(always)]
+pub(crate) fn powf<T: Float>(x: T, e: T) -> T {
+    x.powf(e)
+}
+
+/// Cosine (radians) through the selected backend.
+#[inline(always)]
+pub(crate) fn cos<T: Float>(x: T) -> T {
+    x.cos()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn exact_cases_are_exact_in_either_backend() {
+        assert_eq!(sqrt(4.0_f32), 2.0);
+        assert_eq!(sqrt(2.25_f64), 1.5);
+        assert_eq!(powf(0.5_f32, 2.0), 0.25);
+        assert_eq!(powf(0.0_f32, 0.0), 1.0); // IEEE 754: pow(x, 0) = 1, even 0^0
+        assert_eq!(powf(f32::NAN, 0.0), 1.0); // ...and even NaN^0: callers must guard
+        assert_eq!(cos(0.0_f64), 1.0);
+    }
+}
