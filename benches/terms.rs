@@ -1,2 +1,121 @@
-//! placeholder, replaced below
-fn main() {}
+//! Each reflection term and `Lighting::shade` with 1, 4 and 16 lights, next to a naive,
+//! hand-written glam version of the same formula (no clamps beyond the formula's own
+//! `max`, no NaN or overflow handling, no scaled normalisation): the cost of the crate's
+//! guarantees, which should be close to nothing.
+//!
+//! Run: `cargo bench --bench terms`. Each iteration evaluates 1024 samples.
+
+use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
+use glam::Vec3;
+use phong::reflection::{blinn_phong, lambert, phong};
+use phong::{Light, Lighting, Lobe, Material, Rgb, Viewer};
+use std::hint::black_box;
+
+const SAMPLES: usize = 1024;
+const SHININESS: f32 = 50.0;
+
+/// Deterministic pseudo-random unit vectors (SplitMix64), mostly in the upper hemisphere.
+fn units(seed: u64, count: usize) -> Vec<Vec3> {
+    let mut state = seed;
+    let mut next = move || {
+        state = state.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = state;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        ((z ^ (z >> 31)) >> 40) as f32 / (1u64 << 24) as f32 * 2.0 - 1.0
+    };
+    (0..count).map(|_| Vec3::new(next(), next(), next().abs() + 0.2).normalize()).collect()
+}
+
+fn naive_phong(n: Vec3, l: Vec3, v: Vec3, s: f32) -> f32 {
+    if n.dot(l) <= 0.0 {
+        return 0.0;
+    }
+    (-l).reflect(n).dot(v).max(0.0).powf(s)
+}
+
+fn naive_blinn(n: Vec3, l: Vec3, v: Vec3, s: f32) -> f32 {
+    if n.dot(l) <= 0.0 {
+        return 0.0;
+    }
+    n.dot((l + v).normalize()).max(0.0).powf(s)
+}
+
+fn terms(c: &mut Criterion) {
+    let (ns, ls, vs) = (units(1, SAMPLES), units(2, SAMPLES), units(3, SAMPLES));
+    let mut g = c.benchmark_group("terms");
+    g.throughput(Throughput::Elements(SAMPLES as u64));
+    g.bench_function("lambert/phong", |b| b.iter(|| ns.iter().zip(&ls).map(|(&n, &l)| lambert(n, l)).sum::<f32>()));
+    g.bench_function("lambert/naive", |b| b.iter(|| ns.iter().zip(&ls).map(|(&n, &l)| n.dot(l).max(0.0)).sum::<f32>()));
+    type Lobe3 = fn(Vec3, Vec3, Vec3, f32) -> f32;
+    for (name, f) in [
+        ("phong/phong", phong as Lobe3),
+        ("phong/naive", naive_phong),
+        ("blinn_phong/phong", blinn_phong),
+        ("blinn_phong/naive", naive_blinn),
+    ] {
+        g.bench_function(name, |b| {
+            b.iter(|| {
+                let s = black_box(SHININESS);
+                ns.iter().zip(&ls).zip(&vs).map(|((&n, &l), &v)| f(n, l, v, s)).sum::<f32>()
+            })
+        });
+    }
+    g.finish();
+}
+
+/// A naive `shade`: the same formula written out directly with glam vectors as colours.
+fn naive_shade(ambient: Vec3, lights: &[(Vec3, Vec3)], eye: Vec3, m: &Material, p: Vec3, n: Vec3) -> Vec3 {
+    let (ka, kd, ks): (Vec3, Vec3, Vec3) = (m.ambient().into(), m.diffuse().into(), m.specular().into());
+    let v = (eye - p).normalize();
+    let mut c = ambient * ka;
+    for &(pos, color) in lights {
+        let l = (pos - p).normalize();
+        let n_dot_l = n.dot(l);
+        if n_dot_l <= 0.0 {
+            continue;
+        }
+        let spec = match m.lobe() {
+            Lobe::BlinnPhong => n.dot((l + v).normalize()).max(0.0).powf(m.shininess()),
+            Lobe::Phong => (-l).reflect(n).dot(v).max(0.0).powf(m.shininess()),
+        };
+        c += color * (kd * n_dot_l + ks * spec);
+    }
+    c
+}
+
+fn shade(c: &mut Criterion) {
+    let ns = units(4, SAMPLES);
+    let ps: Vec<Vec3> = units(5, SAMPLES).into_iter().map(|u| u * 0.5).collect();
+    let eye = Vec3::new(0.0, 0.0, 10.0);
+    let mut g = c.benchmark_group("shade");
+    g.throughput(Throughput::Elements(SAMPLES as u64));
+    for lobe in [Lobe::BlinnPhong, Lobe::Phong] {
+        let m = Material::new(Rgb::splat(0.1), Rgb::new(0.7, 0.2, 0.2), Rgb::splat(0.5), SHININESS)
+            .unwrap()
+            .with_lobe(lobe);
+        for count in [1usize, 4, 16] {
+            let raw: Vec<(Vec3, Vec3)> =
+                units(6, count).into_iter().zip(units(7, count)).map(|(d, c)| (d * 8.0, c.abs())).collect();
+            let lights: Vec<Light> = raw.iter().map(|&(p, c)| Light::point(p, c.into())).collect();
+            let scene = Lighting::new(Rgb::splat(0.2), &lights, Viewer::Local(eye));
+            let lobe_name = if lobe == Lobe::Phong { "phong" } else { "blinn_phong" };
+            g.bench_with_input(BenchmarkId::new(format!("{lobe_name}/phong"), count), &count, |b, _| {
+                b.iter(|| ns.iter().zip(&ps).map(|(&n, &p)| scene.shade(&m, p, n).r).sum::<f32>())
+            });
+            g.bench_with_input(BenchmarkId::new(format!("{lobe_name}/naive"), count), &count, |b, _| {
+                b.iter(|| {
+                    ns.iter().zip(&ps).map(|(&n, &p)| naive_shade(Vec3::splat(0.2), &raw, eye, &m, p, n).x).sum::<f32>()
+                })
+            });
+        }
+    }
+    g.finish();
+}
+
+criterion_group! {
+    name = benches;
+    config = Criterion::default().warm_up_time(std::time::Duration::from_millis(500)).measurement_time(std::time::Duration::from_secs(2));
+    targets = terms, shade
+}
+criterion_main!(benches);

@@ -81,3 +81,8 @@ pub mod f64;
 pub mod srgb;
 
 pub use single::*;
+
+/// The README's Rust examples, compiled and run as doctests so they stay true.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+struct ReadmeDoctests;

@@ -301,6 +301,19 @@ impl Light {
         Ok(Light { spot: Some(spot), ..self })
     }
 
+    /// The same light with another colour (e.g. to dim or tint it); everything else,
+    /// including the stored normalised directions, is kept bit for bit.
+    ///
+    /// ```
+    /// use phong::{Light, Rgb};
+    /// let l = Light::directional(glam::Vec3::Z, Rgb::WHITE).with_color(Rgb::splat(0.5));
+    /// assert_eq!(l.color(), Rgb::splat(0.5));
+    /// ```
+    #[must_use]
+    pub fn with_color(self, color: Rgb) -> Light {
+        Light { color, ..self }
+    }
+
     /// Where the light is.
     ///
     /// ```
