@@ -16,8 +16,14 @@ use core::ops::{Add, AddAssign, Mul, MulAssign, Sub, SubAssign};
 ///
 /// Used both for light colours/intensities (any value ≥ 0, HDR allowed: a light of
 /// `Rgb::splat(3.0)` is three times as bright as white) and for reflectances (`ka`, `kd`,
-/// `ks`, usually in [0, 1]). Channels are proportional to light energy; see the
-/// [module docs](self) for why shading must not happen in sRGB.
+/// `ks`, usually in [0, 1]). Channels are proportional to light energy.
+///
+/// Why linear: light adds linearly (two lamps give the sum of their radiances) and a
+/// surface reflects a fixed fraction of what falls on it; both hold for linear values
+/// only. sRGB-encoded values (8-bit images, colour pickers) are perceptually spaced:
+/// adding or scaling them is wrong (0.5 in sRGB is about 0.214 of the light of 1.0). So
+/// every formula of the crate takes and returns `Rgb`, and sRGB lives in its own type,
+/// [`Srgb8`](crate::srgb::Srgb8), converted only at the edges.
 ///
 /// Arithmetic is component-wise: `a + b` adds lights, `a * b` is the Hadamard product
 /// `a ⊙ b` (a light seen through a reflectance), `a * s` scales by a scalar.
