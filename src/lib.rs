@@ -47,6 +47,8 @@
 //! *Phong reflection* (this crate's [`reflection::phong`]) is a lighting formula;
 //! *Phong shading* is a way of interpolating normals across a triangle before applying a
 //! formula. They share a name and nothing else; this crate keeps them in separate modules.
+//! Flat, Gouraud and Phong shading, and a chooser of the cheapest one a triangle needs,
+//! are in [`shading`].
 //!
 //! # Precision
 //! The crate root is f32. [`f64`](mod@f64) is the same API in f64, compiled from the same
@@ -78,6 +80,7 @@ mod math;
 mod single;
 
 pub mod f64;
+pub mod shading;
 pub mod srgb;
 
 pub use single::*;
