@@ -92,8 +92,8 @@ fn cos_range(a: Vec3, b: Vec3, delta: f32) -> (f32, f32) {
 /// The interpolation-error bound of `F(c)` with `c = X·Y` a cosine between two moving
 /// unit vectors (see `docs/shading.md`, "Curvature"):
 ///
-/// `½ · [ sup|F''|(1−c²)·(Φx+Φy)² + sup|F'|·|c|·(Φx²+Φy²) + sup|F'|·2ΦxΦy
-///        + sup|F'|·√(1−c²)·(Ax+Ay) ]`
+/// `½ · [ max(sup|F''|(1−c²), sup|F'|·c)·(Φx+Φy)² + sup|F'|·2ΦxΦy
+///        + sup|F'|·√(1−c²)·(Ax+Ay) ]` (for `n ≥ 1`; the two first sups add for `n < 1`)
 ///
 /// for `F(c) = c^n` on `c ∈ [lo, hi] ⊂ (0, 1]` (`n ≥ 2`, or `lo ≥ KINK_COS`). Each sup is
 /// taken over the end points and the interior maxima of the four (unimodal or monotone)
@@ -115,10 +115,13 @@ fn lobe_curvature_bound(n: f32, lo: f32, hi: f32, x: Spread, y: Spread) -> f32 {
         p4 = p4.max(f1 * math::sqrt(sin2));
     }
     let sum = x.speed + y.speed;
-    0.5 * (p1 * sum * sum
-        + p2 * (x.speed * x.speed + y.speed * y.speed)
-        + p3 * 2.0 * x.speed * y.speed
-        + p4 * (x.accel + y.accel))
+    // g'' = F''·c'² + F'·c'' with c'' = −c·(ωx² + ωy²) + 2X'·Y' + (tangential
+    // accelerations). For n ≥ 1, F'' ≥ 0 and F' ≥ 0: the first two parts have opposite
+    // signs, so their sum is at most the larger of them, and both are ≤ sup·(ωx + ωy)².
+    // For n < 1 they have the same sign and add.
+    let curvature =
+        if n >= 1.0 { p1.max(p2) * sum * sum } else { p1 * sum * sum + p2 * (x.speed * x.speed + y.speed * y.speed) };
+    0.5 * (curvature + p3 * 2.0 * x.speed * y.speed + p4 * (x.accel + y.accel))
 }
 
 /// `(lo, hi, error)` of the specular lobe `F(c) = max(c, 0)^n` over `c ∈ [c_lo, c_hi]`.
@@ -486,12 +489,13 @@ mod tests {
 
     #[test]
     fn lobe_bound_at_the_peak_is_half_n_theta_squared() {
-        // Only N moves, at speed Φ, and the range contains the peak: the c^n term n·c^n·Φ²
-        // dominates at c = 1 (the others vanish there), so the bound is at least ½·n·Φ²
-        // (and the (1 − c²) term adds at most 0.74·n·Φ²).
+        // Only N moves, at speed Φ, and the range contains the peak: n·c^n·Φ² at c = 1 is
+        // the largest curvature term (n(n−1)c^(n−2)(1 − c²) peaks at about 0.74·n), so the
+        // bound is exactly ½·n·Φ².
         let phi = 0.01;
         let x = Spread { cone: phi, speed: phi, accel: 0.0 };
         let e = lobe_curvature_bound(100.0, 0.99, 1.0, x, Spread::default());
-        assert!(e >= 0.5 * 100.0 * phi * phi && e <= 0.5 * 1.74 * 100.0 * phi * phi, "{e}");
+        let expect = 0.5 * 100.0 * phi * phi;
+        assert!((e - expect).abs() <= 1e-6 * expect, "{e} vs {expect}");
     }
 }

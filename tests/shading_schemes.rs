@@ -1,0 +1,165 @@
+//! Properties of the three schemes: vertex reproduction, constancy of flat shading,
+//! agreement on a flat face, unit interpolated normals, and cancelling normals.
+
+use glam::Vec3;
+use phong::shading::{Flat, Gouraud, PhongShading, Prepared, Scheme, Triangle};
+use phong::{Light, Lighting, Lobe, Material, Rgb, Viewer};
+use proptest::prelude::*;
+
+fn unit() -> impl Strategy<Value = Vec3> {
+    (-1.0f32..1.0, -1.0f32..1.0, -1.0f32..1.0)
+        .prop_filter("not too short", |(x, y, z)| x * x + y * y + z * z > 0.01)
+        .prop_map(|(x, y, z)| Vec3::new(x, y, z).normalize())
+}
+
+fn point() -> impl Strategy<Value = Vec3> {
+    (-2.0f32..2.0, -2.0f32..2.0, -2.0f32..2.0).prop_map(|(x, y, z)| Vec3::new(x, y, z))
+}
+
+/// Barycentric weights inside the triangle (summing to 1, all ≥ 0).
+fn bary() -> impl Strategy<Value = Vec3> {
+    (0.0f32..1.0, 0.0f32..1.0).prop_map(|(a, b)| {
+        let (a, b) = if a + b > 1.0 { (1.0 - a, 1.0 - b) } else { (a, b) };
+        Vec3::new(a, b, (1.0 - a - b).max(0.0))
+    })
+}
+
+fn material() -> impl Strategy<Value = Material> {
+    (0.0f32..1.0, 0.0f32..1.0, 0.0f32..1.0, 0.0f32..1000.0, any::<bool>()).prop_map(|(ka, kd, ks, n, blinn)| {
+        Material::new(Rgb::splat(ka), Rgb::new(kd, 0.5 * kd, 1.0 - kd), Rgb::splat(ks), n)
+            .unwrap()
+            .with_lobe(if blinn { Lobe::BlinnPhong } else { Lobe::Phong })
+    })
+}
+
+/// A point or directional light, and a local or infinite viewer.
+fn light_and_viewer() -> impl Strategy<Value = (Light, Viewer)> {
+    (unit(), any::<bool>(), 2.0f32..10.0, unit(), any::<bool>(), 3.0f32..10.0).prop_map(
+        |(l, point, dl, v, local, dv)| {
+            let light = if point { Light::point(l * dl, Rgb::WHITE) } else { Light::directional(l, Rgb::WHITE) };
+            let viewer = if local { Viewer::Local(v * dv) } else { Viewer::Infinite(v) };
+            (light, viewer)
+        },
+    )
+}
+
+/// Normals within about 60° of a common direction: no cancellation.
+fn coherent_normals() -> impl Strategy<Value = [Vec3; 3]> {
+    (unit(), unit(), unit(), unit(), 0.0f32..0.8).prop_map(|(axis, a, b, c, k)| {
+        [(axis + a * k).normalize(), (axis + b * k).normalize(), (axis + c * k).normalize()]
+    })
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(128))]
+
+    /// At each vertex, Gouraud and Phong shading give `shade` there up to the rounding of
+    /// renormalising an already unit normal (each scheme normalises once more, and the
+    /// test's `normalize` rounds differently): the normal moves by ≲ 2 ulp,
+    /// so `N·L`, `N·H` move by ≲ 2ε and the lobe `c^n` by ≲ n·2ε (its slope is ≤ n), for
+    /// each of the ≤ 3 terms of a white light: tolerance 32ε·(1 + n).
+    #[test]
+    fn gouraud_and_phong_reproduce_shade_at_the_vertices(
+        p in [point(), point(), point()], n in coherent_normals(), m in material(), (l, v) in light_and_viewer(),
+    ) {
+        let lights = [l];
+        let s = Lighting::new(Rgb::splat(0.2), &lights, v);
+        let t = Triangle::new(p, n);
+        let g = Gouraud::new(&s, &m, &t);
+        let ph = PhongShading::new(&s, &m, &t);
+        let tol = 32.0 * f32::EPSILON * (1.0 + m.shininess());
+        for (i, w) in [Vec3::X, Vec3::Y, Vec3::Z].into_iter().enumerate() {
+            let expect = s.shade(&m, p[i], n[i].normalize());
+            for (name, got) in [("Gouraud", g.at(w)), ("Phong", ph.at(w))] {
+                prop_assert!((got - expect).abs().max_channel() <= tol,
+                    "{} at vertex {}: expected {:?}, got {:?}, tol {}", name, i, expect, got, tol);
+            }
+            // Gouraud returns its vertex colour exactly, with no rounding at all.
+            prop_assert_eq!(g.at(w), g.colors()[i]);
+        }
+    }
+
+    /// Flat shading is one colour: `shade(centroid, face normal)` at every sample.
+    #[test]
+    fn flat_is_constant_over_the_face(
+        p in [point(), point(), point()], n in coherent_normals(), m in material(), (l, v) in light_and_viewer(),
+        w in bary(), w2 in bary(),
+    ) {
+        let lights = [l];
+        let s = Lighting::new(Rgb::splat(0.2), &lights, v);
+        let t = Triangle::new(p, n);
+        let f = Flat::new(&s, &m, &t);
+        prop_assert_eq!(f.at(w), f.at(w2));
+        prop_assert_eq!(f.at(w), s.shade(&m, t.centroid(), t.face_normal()));
+    }
+
+    /// A planar face (all vertex normals equal to the face normal), a directional light and
+    /// an infinite viewer: N, L, V are the same everywhere, so the three schemes agree up to
+    /// rounding (Gouraud's weighted sum of three equal colours: a few ulps of the colour).
+    #[test]
+    fn all_three_agree_on_a_flat_face_under_distant_light(
+        p in [point(), point(), point()], m in material(), l in unit(), v in unit(), w in bary(),
+    ) {
+        let face = Triangle::new(p, [Vec3::Z; 3]).face_normal();
+        let t = Triangle::new(p, [face; 3]);
+        let lights = [Light::directional(l, Rgb::WHITE)];
+        let s = Lighting::new(Rgb::splat(0.2), &lights, Viewer::Infinite(v));
+        let flat = Flat::new(&s, &m, &t).at(w);
+        let tol = 8.0 * f32::EPSILON * (1.0 + flat.max_channel()) * (1.0 + m.shininess());
+        for scheme in [Scheme::Gouraud, Scheme::Phong] {
+            let c = scheme.prepare(&s, &m, &t).at(w);
+            prop_assert!((c - flat).abs().max_channel() <= tol, "{:?}: {:?} vs flat {:?}", scheme, c, flat);
+        }
+        // The provoking-vertex variant agrees with any equal vertex normals.
+        let tilted = Triangle::new(p, [l; 3]);
+        let provoking = Flat::provoking(&s, &m, &tilted, 2).at(w);
+        let phong = PhongShading::new(&s, &m, &tilted).at(w);
+        prop_assert!((provoking - phong).abs().max_channel() <= tol, "{:?} vs {:?}", provoking, phong);
+    }
+
+    /// The renormalised interpolated normal has unit length (f32: within 4ε).
+    #[test]
+    fn interpolated_normals_are_unit(p in [point(), point(), point()], n in [unit(), unit(), unit()], w in bary()) {
+        let t = Triangle::new(p, n);
+        let normal = t.normal_at(w);
+        prop_assert!((normal.length() - 1.0).abs() <= 4.0 * f32::EPSILON, "{} has length {}", normal, normal.length());
+        let ph = PhongShading::new(&Lighting::new(Rgb::BLACK, &[], Viewer::OPENGL_DEFAULT), &Material::OPENGL_DEFAULT, &t);
+        // The prepared form re-normalises the (already unit) vertex normals: an ulp apart.
+        prop_assert!((ph.normal_at(w) - normal).length() <= 4.0 * f32::EPSILON, "{} vs {}", ph.normal_at(w), normal);
+    }
+
+    /// Opposite vertex normals cancel halfway: the colour stays finite and uses the face
+    /// normal there (so it is lit like the face, not black), and is finite everywhere else.
+    #[test]
+    fn cancelling_normals_give_a_finite_colour(
+        p in [point(), point(), point()], a in unit(), c in unit(), m in material(), (l, v) in light_and_viewer(), w in bary(),
+    ) {
+        let t = Triangle::new(p, [a, -a, c]);
+        let lights = [l];
+        let s = Lighting::new(Rgb::splat(0.2), &lights, v);
+        let ph = PhongShading::new(&s, &m, &t);
+        let half = Vec3::new(0.5, 0.5, 0.0);
+        let at_half = ph.at(half);
+        prop_assert!(at_half.is_finite(), "{:?}", at_half);
+        prop_assert_eq!(at_half, s.shade(&m, t.position_at(half), t.face_normal()));
+        prop_assert!(ph.at(w).is_finite(), "at {}: {:?}", w, ph.at(w));
+        let prepared: Prepared<'_> = Scheme::Phong.prepare(&s, &m, &t);
+        prop_assert!(prepared.at(w).is_finite());
+    }
+}
+
+#[test]
+fn prepared_reports_its_scheme_and_matches_the_direct_forms() {
+    let lights = [Light::point(Vec3::new(1.0, 2.0, 3.0), Rgb::WHITE)];
+    let s = Lighting::new(Rgb::splat(0.1), &lights, Viewer::Local(Vec3::new(0.0, 0.0, 5.0)));
+    let m = Material::new(Rgb::splat(0.2), Rgb::splat(0.6), Rgb::splat(0.4), 30.0).unwrap();
+    let t =
+        Triangle::new([Vec3::ZERO, Vec3::X, Vec3::Y], [Vec3::Z, Vec3::new(0.6, 0.0, 0.8), Vec3::new(0.0, 0.6, 0.8)]);
+    let w = Vec3::new(0.2, 0.3, 0.5);
+    assert_eq!(Scheme::Flat.prepare(&s, &m, &t).at(w), Flat::new(&s, &m, &t).at(w));
+    assert_eq!(Scheme::Gouraud.prepare(&s, &m, &t).at(w), Gouraud::new(&s, &m, &t).at(w));
+    assert_eq!(Scheme::Phong.prepare(&s, &m, &t).at(w), PhongShading::new(&s, &m, &t).at(w));
+    for scheme in [Scheme::Flat, Scheme::Gouraud, Scheme::Phong] {
+        assert_eq!(scheme.prepare(&s, &m, &t).scheme(), scheme);
+    }
+}
