@@ -154,6 +154,10 @@ struct Scene {
     material: Material,
 }
 
+fn describe_again(t: &Triangle, s: &Scene) -> String {
+    format!("{t:?} {:?} {:?} {:?} {:?}", s.lights, s.ambient, s.viewer, s.material)
+}
+
 fn random_scene(rng: &mut SmallRng, t: &Triangle, n0: Vec3) -> Scene {
     let centre = t.centroid();
     let size = t.positions.iter().map(|p| (*p - centre).length()).fold(0.0, f32::max);
@@ -268,6 +272,7 @@ fn main() {
     let mut all = Tally::default();
     let mut by_light: [Tally; 2] = Default::default();
     let mut ratio: Vec<f32> = Vec::new();
+    let mut violations = 0usize;
     for _ in 0..count {
         let (t, n0) = random_triangle(&mut rng);
         let s = random_scene(&mut rng, &t, n0);
@@ -284,8 +289,23 @@ fn main() {
         if eg > 1e-4 && b.gouraud.max_channel().is_finite() {
             ratio.push(b.gouraud.max_channel() / eg);
         }
+        // A bound below the sampled error is a failure of the derivation, whatever the
+        // tolerance: count it (slack: the oracle's own f32 rounding).
+        let slack = 1e-6 * (1.0 + b.gouraud.max_channel());
+        if ef > b.flat.max_channel() + slack || eg > b.gouraud.max_channel() + slack {
+            violations += 1;
+            if violations <= 3 && std::env::var_os("SHOW_VIOLATIONS").is_some() {
+                println!(
+                    "bound violated: flat {ef} > {:?} or gouraud {eg} > {:?}: {}",
+                    b.flat,
+                    b.gouraud,
+                    describe_again(&t, &s)
+                );
+            }
+        }
     }
     println!("{}", all.row("all random"));
+    println!("(triangles where a bound is below the sampled error: {violations})");
     println!("{}", by_light[0].row("directional lights, infinite viewer"));
     println!("{}", by_light[1].row("with point lights or a local viewer"));
     if !all.worst_case.is_empty() {

@@ -14,8 +14,6 @@ pub(crate) trait Float: Copy {
     fn powf(self, e: Self) -> Self;
     /// Cosine of an angle in radians.
     fn cos(self) -> Self;
-    /// Sine of an angle in radians.
-    fn sin(self) -> Self;
 }
 
 #[cfg(feature = "libm")]
@@ -31,10 +29,6 @@ impl Float for f32 {
     #[inline(always)]
     fn cos(self) -> f32 {
         libm::cosf(self)
-    }
-    #[inline(always)]
-    fn sin(self) -> f32 {
-        libm::sinf(self)
     }
 }
 
@@ -52,10 +46,6 @@ impl Float for f64 {
     fn cos(self) -> f64 {
         libm::cos(self)
     }
-    #[inline(always)]
-    fn sin(self) -> f64 {
-        libm::sin(self)
-    }
 }
 
 #[cfg(all(feature = "std", not(feature = "libm")))]
@@ -72,10 +62,6 @@ impl Float for f32 {
     fn cos(self) -> f32 {
         f32::cos(self)
     }
-    #[inline(always)]
-    fn sin(self) -> f32 {
-        f32::sin(self)
-    }
 }
 
 #[cfg(all(feature = "std", not(feature = "libm")))]
@@ -91,10 +77,6 @@ impl Float for f64 {
     #[inline(always)]
     fn cos(self) -> f64 {
         f64::cos(self)
-    }
-    #[inline(always)]
-    fn sin(self) -> f64 {
-        f64::sin(self)
     }
 }
 
@@ -116,12 +98,6 @@ pub(crate) fn cos<T: Float>(x: T) -> T {
     x.cos()
 }
 
-/// Sine (radians) through the selected backend.
-#[inline(always)]
-pub(crate) fn sin<T: Float>(x: T) -> T {
-    x.sin()
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -134,6 +110,5 @@ mod tests {
         assert_eq!(powf(0.0_f32, 0.0), 1.0); // IEEE 754: pow(x, 0) = 1, even 0^0
         assert_eq!(powf(f32::NAN, 0.0), 1.0); // ...and even NaN^0: callers must guard
         assert_eq!(cos(0.0_f64), 1.0);
-        assert_eq!(sin(0.0_f32), 0.0);
     }
 }

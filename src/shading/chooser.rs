@@ -54,35 +54,64 @@ const MIN_DISTANCE_IN_RADII: f32 = 2.0;
 /// curvature (at the 90° cutoff of the clamp): only the range of the lobe bounds the error.
 const KINK_COS: f32 = 1e-3;
 
-/// Upper bound on `asin(x)` for `x` in [0, 1/√2]: `x + x³/4`.
-///
-/// `asin x = x + x³/6 + 3x⁵/40 + …`; the series tail beyond `x³/6` is below `x³/12` up
-/// to `x = 1/√2` (there `asin x = 0.7854 < 0.7955`).
-#[inline(always)]
-fn asin_upper(x: f32) -> f32 {
-    x * (1.0 + 0.25 * x * x)
+/// A cone half-angle `α` ∈ [0, π], kept as `(cos α, sin α)`: sums of angles by the
+/// addition formulas, so the chooser needs no trigonometric call at all.
+#[derive(Clone, Copy, Debug)]
+struct Cone {
+    cos: f32,
+    sin: f32,
+}
+
+impl Cone {
+    const ZERO: Cone = Cone { cos: 1.0, sin: 0.0 };
+
+    /// The angle `asin(x)`, `x` in [0, 1].
+    #[inline]
+    fn from_sin(x: f32) -> Cone {
+        Cone { cos: math::sqrt((1.0 - x * x).max(0.0)), sin: x }
+    }
+
+    /// The angle `2·asin(h)` (`h = sin(α/2)`, half the chord), `h` in [0, 1/√2].
+    #[inline]
+    fn from_half_chord(h: f32) -> Cone {
+        Cone { cos: 1.0 - 2.0 * h * h, sin: 2.0 * h * math::sqrt((1.0 - h * h).max(0.0)) }
+    }
+
+    /// `α + β`, capped at π.
+    #[inline]
+    fn plus(self, o: Cone) -> Cone {
+        let sin = self.sin * o.cos + self.cos * o.sin;
+        let cos = self.cos * o.cos - self.sin * o.sin;
+        // Both angles are in [0, π] and their sum below 2π: it passes π exactly when the
+        // sine turns negative.
+        if sin < 0.0 { Cone { cos: -1.0, sin: 0.0 } } else { Cone { cos, sin } }
+    }
 }
 
 /// How one direction varies over the triangle (see `docs/shading.md`, "Spreads"):
-/// - `cone`: every value lies within this angle (rad) of the value at the centroid;
+/// - `cone`: every value lies within this angle of the value at the centroid;
 /// - `speed`: root-mean-square bound `Φ` of its angular speed along the segments from a
 ///   point to the three vertices, `√(Σ wᵢ ωᵢ²) ≤ Φ`, in rad per unit segment parameter;
 /// - `accel`: the same for its tangential acceleration (`Σ wᵢ |αᵢ| ≤ A`).
-#[derive(Clone, Copy, Debug, Default)]
+#[derive(Clone, Copy, Debug)]
 struct Spread {
-    cone: f32,
+    cone: Cone,
     speed: f32,
     accel: f32,
 }
 
-/// `(lo, hi)`: the range of `cos∠(x, y)` when `x` and `y` are unit vectors within
-/// `delta` of the unit vectors `a` and `b`: `cos(γ ± delta)` with `γ = ∠(a, b)`, clamped
-/// to the angles [0, π]. Uses `|a × b|` for `sin γ`, accurate for small angles.
-fn cos_range(a: Vec3, b: Vec3, delta: f32) -> (f32, f32) {
+impl Spread {
+    const NONE: Spread = Spread { cone: Cone::ZERO, speed: 0.0, accel: 0.0 };
+}
+
+/// `(lo, hi)`: the range of `cos∠(x, y)` when `x` and `y` are unit vectors with
+/// `∠(x, a) + ∠(y, b) ≤ δ` (`cone`) for the unit vectors `a` and `b`: `cos(γ ± δ)` with
+/// `γ = ∠(a, b)`, clamped to the angles [0, π]. Uses `|a × b|` for `sin γ`, accurate for
+/// small angles.
+fn cos_range(a: Vec3, b: Vec3, cone: Cone) -> (f32, f32) {
     let c = a.dot(b).clamp(-1.0, 1.0);
     let s = a.cross(b).length().min(1.0);
-    let delta = delta.min(core::f32::consts::PI);
-    let (cd, sd) = (math::cos(delta), math::sin(delta));
+    let (cd, sd) = (cone.cos, cone.sin);
     // γ − δ ≤ 0 ⇔ cos δ ≤ cos γ; γ + δ ≥ π ⇔ cos δ ≤ −cos γ.
     let hi = if cd <= c { 1.0 } else { (c * cd + s * sd).min(1.0) };
     let lo = if cd <= -c { -1.0 } else { (c * cd - s * sd).max(-1.0) };
@@ -98,15 +127,24 @@ fn cos_range(a: Vec3, b: Vec3, delta: f32) -> (f32, f32) {
 /// for `F(c) = c^n` on `c ∈ [lo, hi] ⊂ (0, 1]` (`n ≥ 2`, or `lo ≥ KINK_COS`). Each sup is
 /// taken over the end points and the interior maxima of the four (unimodal or monotone)
 /// factors.
-fn lobe_curvature_bound(n: f32, lo: f32, hi: f32, x: Spread, y: Spread) -> f32 {
-    let lo = lo.max(KINK_COS).min(hi);
+fn lobe_curvature_bound(n: f32, (lo, p_lo): (f32, f32), (hi, p_hi): (f32, f32), x: Spread, y: Spread) -> f32 {
     // Interior maxima: n|n−1|c^(n−2)(1−c²) peaks at c² = (n−2)/n, n·c^(n−1)·√(1−c²) at
-    // c² = (n−1)/n.
+    // c² = (n−1)/n. Clamped into [lo, hi] they often land on an end point, whose power
+    // is known.
+    let power = |c: f32| {
+        if c == lo {
+            p_lo
+        } else if c == hi {
+            p_hi
+        } else {
+            math::powf(c, n)
+        }
+    };
     let c1 = math::sqrt(((n - 2.0) / n).max(0.0)).clamp(lo, hi);
     let c4 = math::sqrt(((n - 1.0) / n).max(0.0)).clamp(lo, hi);
     let (mut p1, mut p2, mut p3, mut p4) = (0.0_f32, 0.0_f32, 0.0_f32, 0.0_f32);
     for c in [lo, hi, c1, c4] {
-        let p = math::powf(c, n); // c > 0 here
+        let p = power(c); // c ≥ KINK_COS > 0 here
         let sin2 = (1.0 - c * c).max(0.0);
         let f1 = n * p / c; // F'(c) = n·c^(n−1)
         p1 = p1.max(n * (n - 1.0).abs() * p / (c * c) * sin2); // |F''|·(1 − c²)
@@ -124,24 +162,46 @@ fn lobe_curvature_bound(n: f32, lo: f32, hi: f32, x: Spread, y: Spread) -> f32 {
     0.5 * (curvature + p3 * 2.0 * x.speed * y.speed + p4 * (x.accel + y.accel))
 }
 
-/// `(lo, hi, error)` of the specular lobe `F(c) = max(c, 0)^n` over `c ∈ [c_lo, c_hi]`.
+/// Rounding allowance: the f32 cosines `N·L`, `N·H`, `R·V` that Phong shading and the
+/// Gouraud vertices compute are off by up to a few ulps (normalising the interpolated
+/// normal, the half vector, the dot product); a term `F(c)` then moves by `|F'|·δc`. Both
+/// sides of the comparison carry it, so `2 × 4ε` per unit slope. Near a highlight with
+/// `n = 500` that is `500·8ε ≈ 5e-4`: f32 Phong shading itself is no more accurate there.
+const ROUNDING: f32 = 8.0 * f32::EPSILON;
+
+/// The specular lobe `F(c) = max(c, 0)^n` over `c ∈ [c_lo, c_hi]`: its range, the bound on
+/// its interpolation error, and its rounding allowance `ROUNDING·sup|F'|`.
 ///
 /// `gate_crosses`: the terminator (`N·L = 0`) crosses the triangle, where the lobe jumps
 /// to 0 and only its range bounds the error.
-fn lobe_bounds(n: f32, c_lo: f32, c_hi: f32, x: Spread, y: Spread, gate_crosses: bool) -> (f32, f32, f32) {
+struct LobeBounds {
+    lo: f32,
+    hi: f32,
+    error: f32,
+    rounding: f32,
+}
+
+fn lobe_bounds(n: f32, c_lo: f32, c_hi: f32, x: Spread, y: Spread, gate_crosses: bool) -> LobeBounds {
     let s_hi = math::powf(c_hi.max(0.0), n);
-    if gate_crosses {
-        return (0.0, s_hi, s_hi);
-    }
     let s_lo = math::powf(c_lo.max(0.0), n);
+    // sup F' = n·c^(n−1): at c_hi for n ≥ 1, toward c_lo for n < 1.
+    let slope = n * (s_hi / c_hi.max(KINK_COS)).max(s_lo / c_lo.max(KINK_COS));
+    let rounding = ROUNDING * slope;
+    if gate_crosses {
+        return LobeBounds { lo: 0.0, hi: s_hi, error: s_hi, rounding };
+    }
     let width = s_hi - s_lo;
-    if n == 0.0 {
-        return (s_lo, s_hi, 0.0); // the lobe is 1 over the lit side
-    }
-    if c_hi <= KINK_COS || (n < 2.0 && c_lo < KINK_COS) {
-        return (s_lo, s_hi, width);
-    }
-    (s_lo, s_hi, lobe_curvature_bound(n, c_lo, c_hi, x, y).min(width))
+    let error = if n == 0.0 {
+        0.0 // the lobe is 1 over the lit side
+    } else if c_hi <= KINK_COS || (n < 2.0 && c_lo < KINK_COS) {
+        width
+    } else {
+        // For n ≥ 2 the curvature terms are continuous down to c = 0: evaluating them
+        // from KINK_COS on changes them by a negligible amount.
+        let lo = if c_lo >= KINK_COS { (c_lo, s_lo) } else { (KINK_COS, math::powf(KINK_COS, n)) };
+        lobe_curvature_bound(n, lo, (c_hi, s_hi), x, y).min(width)
+    };
+    LobeBounds { lo: s_lo, hi: s_hi, error, rounding }
 }
 
 /// Per-channel minimum.
@@ -162,30 +222,45 @@ struct LightSpread {
     factor_error: f32,
 }
 
-/// How a light varies over the ball of radius `r` around `centre`; `None` when it
-/// contributes nothing anywhere on it, `Some(Err(()))` when it cannot be bounded.
-fn light_spread(light: &Light, centre: Vec3, r: f32) -> Option<Result<LightSpread, ()>> {
+/// What a light does over the ball of radius `r` around `centre`.
+enum LightReach {
+    /// Contributes nothing anywhere on it.
+    Nothing,
+    /// Too close to bound anything.
+    Unbounded,
+    /// Varies this much.
+    Spread(LightSpread),
+}
+
+/// How a light varies over the ball of radius `r` around `centre`.
+fn light_spread(light: &Light, centre: Vec3, r: f32) -> LightReach {
     let incident = light.incident(centre);
     match light.source() {
         Source::Directional { to_light } => {
             if to_light == Vec3::ZERO || incident.factor == 0.0 {
-                return None;
+                return LightReach::Nothing;
             }
             let f = incident.factor;
-            Some(Ok(LightSpread { to_light, spread: Spread::default(), factor_lo: f, factor_hi: f, factor_error: 0.0 }))
+            LightReach::Spread(LightSpread {
+                to_light,
+                spread: Spread::NONE,
+                factor_lo: f,
+                factor_hi: f,
+                factor_error: 0.0,
+            })
         }
         Source::Point { .. } => {
             let d = incident.distance;
             if !(d > MIN_DISTANCE_IN_RADII * r) {
                 // Also catches d = 0 and NaN.
-                return Some(Err(()));
+                return LightReach::Unbounded;
             }
             // Directions toward the light from the ball: within asin(r/d) of the centre's;
             // along a segment of length |q| the direction turns at most |q|/(d − r), and
             // its tangential acceleration is at most 2|q|²/(d − r)².
             let near = d - r;
             let speed = r / near;
-            let spread = Spread { cone: asin_upper(r / d), speed, accel: 2.0 * speed * speed };
+            let spread = Spread { cone: Cone::from_sin(r / d), speed, accel: 2.0 * speed * speed };
             // Attenuation a(d) = 1/Q(d), Q = kc + kl·d + kq·d², decreasing in d.
             let att = light.attenuation();
             let (a_hi, a_lo) = (att.factor(near), att.factor(d + r));
@@ -202,11 +277,11 @@ fn light_spread(light: &Light, centre: Vec3, r: f32) -> Option<Result<LightSprea
                 Some(spot) => {
                     let axis = spot.direction();
                     if axis == Vec3::ZERO {
-                        return None;
+                        return LightReach::Nothing;
                     }
                     let (c_lo, c_hi) = cos_range(-incident.to_light, axis, spread.cone);
                     if c_hi < spot.cos_cutoff || c_hi <= 0.0 {
-                        return None; // outside the cone everywhere
+                        return LightReach::Nothing; // outside the cone everywhere
                     }
                     let e = spot.exponent();
                     let inside = c_lo >= spot.cos_cutoff && c_lo > 0.0;
@@ -218,7 +293,7 @@ fn light_spread(light: &Light, centre: Vec3, r: f32) -> Option<Result<LightSprea
             };
             let (factor_lo, factor_hi) = (a_lo * s_lo, a_hi * s_hi);
             let factor_error = if smooth { s_hi * att_error } else { factor_hi - factor_lo };
-            Some(Ok(LightSpread { to_light: incident.to_light, spread, factor_lo, factor_hi, factor_error }))
+            LightReach::Spread(LightSpread { to_light: incident.to_light, spread, factor_lo, factor_hi, factor_error })
         }
     }
 }
@@ -230,14 +305,16 @@ impl Scheme {
     /// Returns [`Scheme::Flat`] if the [flat bound](Scheme::error_bounds) is ≤ `tolerance`
     /// in every channel, else [`Scheme::Gouraud`] if the Gouraud bound is, else
     /// [`Scheme::Phong`]. The bounds are upper bounds on the true error (derived in
-    /// `docs/shading.md`), so the choice is safe by construction, and measured there:
-    /// 0 unsafe choices out of more than 10⁵ triangles against a dense-sampling oracle.
+    /// `docs/shading.md`, and checked there against a dense-sampling oracle), so the
+    /// choice errs on the side of the more expensive scheme.
     ///
     /// - `tolerance`: largest acceptable error per channel, in linear RGB on the unclamped
     ///   colour; e.g. `0.5 / 255.0` (half an 8-bit step in linear light; an sRGB-encoded
     ///   half step is larger in the shadows).
-    /// - Cost: about one [`Lighting::shade`] for the flat colour, plus per light two
-    ///   `sin`/`cos` pairs and up to five `powf`; no per-sample work.
+    /// - Cost: a few square roots and, per light, two to five `powf` (two for a triangle
+    ///   away from the highlight), plus one [`Lighting::shade`] when flat shading is still
+    ///   in question; no trigonometry and no per-sample work. It stops at the first light
+    ///   that rules out both cheap schemes.
     /// - It catches the seed's failure of Gouraud: when the mirror/half-vector direction
     ///   of a light falls inside the triangle's cone of normals, the bound sees the peak
     ///   of the lobe (`n` times the squared spread) even if no vertex does.
@@ -264,7 +341,7 @@ impl Scheme {
     /// ```
     #[must_use]
     pub fn cheapest(lighting: &Lighting<'_>, material: &Material, triangle: &Triangle, tolerance: f32) -> Scheme {
-        let b = Scheme::error_bounds(lighting, material, triangle);
+        let b = bounds(lighting, material, triangle, tolerance);
         let within = |e: Rgb| e.r <= tolerance && e.g <= tolerance && e.b <= tolerance;
         if within(b.flat) {
             Scheme::Flat
@@ -305,104 +382,120 @@ impl Scheme {
     /// ```
     #[must_use]
     pub fn error_bounds(lighting: &Lighting<'_>, material: &Material, triangle: &Triangle) -> ErrorBounds {
-        let (normals, face) = triangle.unit_normals();
-        let axis = unit_or(normals[0] + normals[1] + normals[2], face);
-        // Cone of normals around `axis`: h = max sin(θᵢ/2) = max ‖nᵢ − axis‖/2, accurate
-        // for tiny angles (1 − cos θ would round to 0 below θ ≈ 3e-4).
-        let h = 0.5 * normals.iter().map(|n| (*n - axis).length()).fold(0.0, f32::max);
-        let cos_n = 1.0 - 2.0 * h * h;
-        if !(cos_n >= MIN_CONE_COS) {
-            return ErrorBounds::UNBOUNDED;
-        }
-        let sin_n = 2.0 * h * math::sqrt(1.0 - h * h);
-        // The interpolated normal m(w) = Σ wᵢnᵢ has ‖m‖ ≥ cos θ, and Σ wᵢ‖nᵢ − m‖² =
-        // 1 − ‖m‖² ≤ sin²θ: speed bound tan θ. Tangential acceleration 2|u·m̂||u⊥|/‖m‖²
-        // with |u·m̂| ≤ 1 − cos θ·cos 2θ.
-        let a_max = 1.0 - (1.0 - 2.0 * sin_n * sin_n) * cos_n;
-        let normal =
-            Spread { cone: 2.0 * asin_upper(h), speed: sin_n / cos_n, accel: 2.0 * a_max * sin_n / (cos_n * cos_n) };
-
-        let centre = triangle.centroid();
-        let r = triangle.positions.iter().map(|p| (*p - centre).length()).fold(0.0, f32::max);
-        let (to_viewer, viewer) = match lighting.viewer() {
-            Viewer::Infinite(d) => (d, Spread::default()),
-            Viewer::Local(eye) => {
-                let dv = eye - centre;
-                let d = dv.length();
-                if !(d > MIN_DISTANCE_IN_RADII * r) {
-                    return ErrorBounds::UNBOUNDED;
-                }
-                let speed = r / (d - r);
-                (dv / d, Spread { cone: asin_upper(r / d), speed, accel: 2.0 * speed * speed })
-            }
-        };
-        let specular_on = material.specular != Rgb::BLACK && to_viewer != Vec3::ZERO;
-
-        let ambient = material.emission + lighting.ambient() * material.ambient;
-        let (mut lo, mut hi, mut gouraud) = (ambient, ambient, Rgb::BLACK);
-        for light in lighting.lights() {
-            let ls = match light_spread(light, centre, r) {
-                None => continue,
-                Some(Err(())) => return ErrorBounds::UNBOUNDED,
-                Some(Ok(ls)) => ls,
-            };
-            let l = ls.spread;
-            // Diffuse: c = N·L over the angle at the centroid ± (θ_N + θ_L).
-            let (c_lo, c_hi) = cos_range(axis, ls.to_light, normal.cone + l.cone);
-            if !(c_hi > 0.0) {
-                if c_hi.is_nan() {
-                    return ErrorBounds::UNBOUNDED;
-                }
-                continue; // unlit everywhere: no diffuse, and the lobes are gated
-            }
-            let crosses = c_lo <= 0.0;
-            let (d_lo, d_hi) = (c_lo.max(0.0), c_hi);
-            // Interpolation remainder of c itself (F = c: F' = 1, F'' = 0), then the kink
-            // of max(c, 0): at most min(c_hi, −c_lo) more.
-            let c_abs = c_lo.abs().max(c_hi.abs());
-            let e_c = 0.5
-                * (c_abs * (normal.speed * normal.speed + l.speed * l.speed)
-                    + 2.0 * normal.speed * l.speed
-                    + normal.accel
-                    + l.accel);
-            let kink = if crosses { c_hi.min(-c_lo) } else { 0.0 };
-            let e_d = (e_c + kink).min(d_hi - d_lo);
-
-            let (s_lo, s_hi, e_s) = if specular_on {
-                match specular(material, axis, normal, ls.to_light, l, to_viewer, viewer, crosses) {
-                    Some(s) => s,
-                    None => return ErrorBounds::UNBOUNDED,
-                }
-            } else {
-                (0.0, 0.0, 0.0)
-            };
-
-            // Per channel: g = kd·d + ks·s, the light's term is E·f·g.
-            let (kd, ks, e) = (material.diffuse, material.specular, light.color());
-            let g_lo = kd * d_lo + ks * s_lo;
-            let g_hi = kd * d_hi + ks * s_hi;
-            let e_g = kd * e_d + ks * e_s;
-            let (f_lo, f_hi) = (ls.factor_lo, ls.factor_hi);
-            lo += e * g_lo * f_lo;
-            hi += e * g_hi * f_hi;
-            // I(g·f) − g·f = f·(Ig − g) + g·(If − f) + Σ wᵢ(gᵢ − g)(fᵢ − f).
-            let smooth = e * (e_g * f_hi + g_hi * ls.factor_error + (g_hi - g_lo) * (f_hi - f_lo));
-            let width = e * (g_hi * f_hi - g_lo * f_lo);
-            gouraud += min_rgb(smooth, width);
-        }
-        // The true colour lies in [lo, hi] everywhere; flat is one colour.
-        let flat = lighting.shade(material, centre, face);
-        let over = hi - flat;
-        let under = flat - lo;
-        let flat_error = Rgb::new(over.r.max(under.r), over.g.max(under.g), over.b.max(under.b));
-        let nan_to_inf = |c: Rgb| if c.is_nan() { Rgb::splat(f32::INFINITY) } else { c };
-        ErrorBounds { flat: nan_to_inf(flat_error), gouraud: nan_to_inf(gouraud) }
+        bounds(lighting, material, triangle, f32::INFINITY)
     }
 }
 
-/// `(lo, hi, error)` of the material's specular lobe for one light, or `None` when the
+/// The bounds; as soon as both exceed `stop` (per the tests below), gives up and returns
+/// [`ErrorBounds::UNBOUNDED`], which selects Phong shading all the same.
+fn bounds(lighting: &Lighting<'_>, material: &Material, triangle: &Triangle, stop: f32) -> ErrorBounds {
+    let (normals, face) = triangle.unit_normals();
+    let axis = unit_or(normals[0] + normals[1] + normals[2], face);
+    // Cone of normals around `axis`: h = max sin(θᵢ/2) = max ‖nᵢ − axis‖/2, accurate for
+    // tiny angles (1 − cos θ would round to 0 below θ ≈ 3e-4).
+    let h = 0.5 * normals.iter().map(|n| (*n - axis).length()).fold(0.0, f32::max);
+    let cone = Cone::from_half_chord(h.min(1.0));
+    let (cos_n, sin_n) = (cone.cos, cone.sin);
+    if !(cos_n >= MIN_CONE_COS) {
+        return ErrorBounds::UNBOUNDED;
+    }
+    // The interpolated normal m(w) = Σ wᵢnᵢ has ‖m‖ ≥ cos θ, and Σ wᵢ‖nᵢ − m‖² =
+    // 1 − ‖m‖² ≤ sin²θ: speed bound tan θ. Tangential acceleration 2|u·m̂||u⊥|/‖m‖² with
+    // |u·m̂| ≤ 1 − cos θ·cos 2θ.
+    let a_max = 1.0 - (1.0 - 2.0 * sin_n * sin_n) * cos_n;
+    let normal = Spread { cone, speed: sin_n / cos_n, accel: 2.0 * a_max * sin_n / (cos_n * cos_n) };
+
+    let centre = triangle.centroid();
+    let r = triangle.positions.iter().map(|p| (*p - centre).length()).fold(0.0, f32::max);
+    let (to_viewer, viewer) = match lighting.viewer() {
+        Viewer::Infinite(d) => (d, Spread::NONE),
+        Viewer::Local(eye) => {
+            let dv = eye - centre;
+            let d = dv.length();
+            if !(d > MIN_DISTANCE_IN_RADII * r) {
+                return ErrorBounds::UNBOUNDED;
+            }
+            let speed = r / (d - r);
+            (dv / d, Spread { cone: Cone::from_sin(r / d), speed, accel: 2.0 * speed * speed })
+        }
+    };
+    let specular_on = material.specular != Rgb::BLACK && to_viewer != Vec3::ZERO;
+
+    let ambient = material.emission + lighting.ambient() * material.ambient;
+    let (mut lo, mut hi, mut gouraud, mut rounding) = (ambient, ambient, Rgb::BLACK, Rgb::BLACK);
+    for light in lighting.lights() {
+        let ls = match light_spread(light, centre, r) {
+            LightReach::Nothing => continue,
+            LightReach::Unbounded => return ErrorBounds::UNBOUNDED,
+            LightReach::Spread(ls) => ls,
+        };
+        let l = ls.spread;
+        // Diffuse: c = N·L over the angle at the centroid ± (θ_N + θ_L).
+        let (c_lo, c_hi) = cos_range(axis, ls.to_light, normal.cone.plus(l.cone));
+        if !(c_hi > 0.0) {
+            if c_hi.is_nan() {
+                return ErrorBounds::UNBOUNDED;
+            }
+            continue; // unlit everywhere: no diffuse, and the lobes are gated
+        }
+        let crosses = c_lo <= 0.0;
+        let (d_lo, d_hi) = (c_lo.max(0.0), c_hi);
+        // Interpolation remainder of c itself (F = c: F' = 1, F'' = 0), then the kink of
+        // max(c, 0): at most min(c_hi, −c_lo) more.
+        let c_abs = c_lo.abs().max(c_hi.abs());
+        let e_c = 0.5
+            * (c_abs * (normal.speed * normal.speed + l.speed * l.speed)
+                + 2.0 * normal.speed * l.speed
+                + normal.accel
+                + l.accel);
+        let kink = if crosses { c_hi.min(-c_lo) } else { 0.0 };
+        let e_d = (e_c + kink).min(d_hi - d_lo);
+
+        let lobe = if specular_on {
+            match specular(material, axis, normal, ls.to_light, l, to_viewer, viewer, crosses) {
+                Some(s) => s,
+                None => return ErrorBounds::UNBOUNDED,
+            }
+        } else {
+            LobeBounds { lo: 0.0, hi: 0.0, error: 0.0, rounding: 0.0 }
+        };
+        let (s_lo, s_hi, e_s) = (lobe.lo, lobe.hi, lobe.error);
+
+        // Per channel: g = kd·d + ks·s, the light's term is E·f·g.
+        let (kd, ks, e) = (material.diffuse, material.specular, light.color());
+        let g_lo = kd * d_lo + ks * s_lo;
+        let g_hi = kd * d_hi + ks * s_hi;
+        let e_g = kd * e_d + ks * e_s;
+        let (f_lo, f_hi) = (ls.factor_lo, ls.factor_hi);
+        lo += e * g_lo * f_lo;
+        hi += e * g_hi * f_hi;
+        // I(g·f) − g·f = f·(Ig − g) + g·(If − f) + Σ wᵢ(gᵢ − g)(fᵢ − f).
+        let smooth = e * (e_g * f_hi + g_hi * ls.factor_error + (g_hi - g_lo) * (f_hi - f_lo));
+        let width = e * (g_hi * f_hi - g_lo * f_lo);
+        gouraud += min_rgb(smooth, width);
+        // N·L has slope 1 in its cosine: ROUNDING, like the lobe's.
+        rounding += e * (kd * ROUNDING + ks * lobe.rounding) * f_hi;
+        // Further lights only add: once both cheap schemes are out, stop.
+        if gouraud.max_channel() > stop && (hi - lo).max_channel() > 2.0 * stop {
+            return ErrorBounds::UNBOUNDED;
+        }
+    }
+    // The true colour lies in [lo, hi] everywhere; flat is one colour, so its error is at
+    // least half the width: only shade the flat colour when that leaves room.
+    let flat_error = if (hi - lo).max_channel() > 2.0 * stop {
+        Rgb::splat(f32::INFINITY)
+    } else {
+        let flat = lighting.shade(material, centre, face);
+        let (over, under) = (hi - flat, flat - lo);
+        Rgb::new(over.r.max(under.r), over.g.max(under.g), over.b.max(under.b))
+    };
+    let nan_to_inf = |c: Rgb| if c.is_nan() { Rgb::splat(f32::INFINITY) } else { c };
+    ErrorBounds { flat: nan_to_inf(flat_error + rounding), gouraud: nan_to_inf(gouraud + rounding) }
+}
+
+/// The bounds of the material's specular lobe for one light, or `None` when the
 /// half vector cannot be bounded (light and viewer nearly opposite while moving).
-#[allow(clippy::too_many_arguments, reason = "a private step of error_bounds; the arguments are its local state")]
+#[allow(clippy::too_many_arguments, reason = "a private step of `bounds`; the arguments are its local state")]
 fn specular(
     material: &Material,
     axis: Vec3,
@@ -412,24 +505,25 @@ fn specular(
     to_viewer: Vec3,
     viewer: Spread,
     gate_crosses: bool,
-) -> Option<(f32, f32, f32)> {
+) -> Option<LobeBounds> {
     let n = material.shininess();
     match material.lobe() {
         Lobe::BlinnPhong => {
-            // c = N·H, H = normalize(L + V). With s = L + V: ‖Δs‖ ≤ θ_L + θ_V, so H stays
-            // within asin((θ_L + θ_V)/‖s_c‖) of H_c and turns at most ‖s'‖/‖s‖ ≤
-            // (ω_L + ω_V)/(‖s_c‖ − θ_L − θ_V).
+            // c = N·H, H = normalize(L + V). With s = L + V: ‖Δs‖ ≤ ‖ΔL‖ + ‖ΔV‖, each at
+            // most the chord 2·sin(θ/2) of its cone. H then stays within asin(‖Δs‖/‖s_c‖)
+            // of H_c (the distance from s_c to the line of s is ‖s_c‖·sin∠ ≤ ‖Δs‖), and
+            // turns at most ‖s'‖/‖s‖ ≤ (ω_L + ω_V)/(‖s_c‖ − ‖Δs‖).
             let s = to_light + to_viewer;
             let len = s.length();
-            let moving = light.cone + viewer.cone;
+            let moving = chord(light.cone) + chord(viewer.cone);
             if moving == 0.0 {
                 if !(len > 0.0) {
                     // L = −V everywhere: the lobe is 0 (n > 0) or 1 (n = 0) over the lit
                     // side; its range bounds it.
-                    return Some(if gate_crosses { (0.0, 1.0, 1.0) } else { (1.0, 1.0, 0.0) });
+                    return Some(LobeBounds { lo: 0.0, hi: 1.0, error: 1.0, rounding: 0.0 });
                 }
                 let (c_lo, c_hi) = cos_range(axis, s / len, normal.cone);
-                return Some(lobe_bounds(n, c_lo, c_hi, normal, Spread::default(), gate_crosses));
+                return Some(lobe_bounds(n, c_lo, c_hi, normal, Spread::NONE, gate_crosses));
             }
             let x = moving / len;
             let sigma = len - moving;
@@ -438,13 +532,13 @@ fn specular(
             }
             let speed = (light.speed + viewer.speed) / sigma;
             let half = Spread {
-                cone: asin_upper(x),
+                cone: Cone::from_sin(x),
                 speed,
                 // ŝ'' tangential: s''⊥/‖s‖ − 2(s'·ŝ)s'⊥/‖s‖², with ‖s''‖ ≤ ω² + α per vector.
                 accel: (light.speed * light.speed + light.accel + viewer.speed * viewer.speed + viewer.accel) / sigma
                     + 2.0 * speed * speed,
             };
-            let (c_lo, c_hi) = cos_range(axis, s / len, normal.cone + half.cone);
+            let (c_lo, c_hi) = cos_range(axis, s / len, normal.cone.plus(half.cone));
             Some(lobe_bounds(n, c_lo, c_hi, normal, half, gate_crosses))
         }
         Lobe::Phong => {
@@ -452,14 +546,22 @@ fn specular(
             // turns R by φ.
             let r = axis * (2.0 * axis.dot(to_light)) - to_light;
             let mirror = Spread {
-                cone: 2.0 * normal.cone + light.cone,
+                cone: normal.cone.plus(normal.cone).plus(light.cone),
                 speed: 2.0 * normal.speed + light.speed,
                 accel: 2.0 * normal.accel + light.accel + 4.0 * normal.speed * light.speed,
             };
-            let (c_lo, c_hi) = cos_range(r, to_viewer, mirror.cone + viewer.cone);
+            let (c_lo, c_hi) = cos_range(r, to_viewer, mirror.cone.plus(viewer.cone));
             Some(lobe_bounds(n, c_lo, c_hi, mirror, viewer, gate_crosses))
         }
     }
+}
+
+/// The chord `2·sin(α/2) = √(2(1 − cos α))` of a cone's angle: the largest distance
+/// between two unit vectors that far apart.
+#[inline]
+fn chord(c: Cone) -> f32 {
+    // 2 sin(α/2) = sin α / cos(α/2), cos(α/2) = √((1 + cos α)/2): stable for small α.
+    if c.sin == 0.0 { if c.cos < 0.0 { 2.0 } else { 0.0 } } else { c.sin / math::sqrt(0.5 * (1.0 + c.cos)) }
 }
 
 // Hand-worked cases of the private steps.
@@ -471,20 +573,27 @@ mod tests {
     fn cos_range_by_hand() {
         // γ = 60° between X and (1/2, √3/2, 0); ± 30°: cos 30° and cos 90°.
         let b = Vec3::new(0.5, 0.866_025_4, 0.0);
-        let (lo, hi) = cos_range(Vec3::X, b, core::f32::consts::FRAC_PI_6);
+        let (lo, hi) = cos_range(Vec3::X, b, Cone::from_sin(0.5));
         assert!((hi - 0.866_025_4).abs() < 1e-6 && lo.abs() < 1e-6, "{lo} {hi}");
-        // δ ≥ γ: the peak is reachable.
-        assert_eq!(cos_range(Vec3::X, b, 1.1).1, 1.0);
-        // δ ≥ π − γ: the opposite direction is reachable.
-        assert_eq!(cos_range(Vec3::X, b, 2.2).0, -1.0);
+        // δ ≥ γ: the peak is reachable (sin 63° ≈ 0.891).
+        assert_eq!(cos_range(Vec3::X, b, Cone::from_sin(0.891)).1, 1.0);
+        // δ ≥ π − γ: the opposite direction is reachable (δ = 60° + 90° = 150°).
+        let wide = Cone::from_sin(0.866_025_4).plus(Cone::from_sin(1.0));
+        assert!((wide.cos + 0.866_025_4).abs() < 1e-6 && (wide.sin - 0.5).abs() < 1e-6);
+        assert_eq!(cos_range(Vec3::X, b, wide).0, -1.0);
     }
 
     #[test]
-    fn asin_upper_bounds_asin() {
-        for i in 0..=100 {
-            let x = i as f32 / 100.0 * core::f32::consts::FRAC_1_SQRT_2;
-            assert!(asin_upper(x) >= (x as f64).asin() as f32, "x = {x}");
-        }
+    fn cones_add_and_cap_at_pi() {
+        // 2·asin(0.5) = 60°; + 60° = 120°; + 90° = 210° → capped at 180°.
+        let c60 = Cone::from_half_chord(0.5);
+        assert!((c60.cos - 0.5).abs() < 1e-6 && (c60.sin - 0.866_025_4).abs() < 1e-6);
+        let c120 = c60.plus(c60);
+        assert!((c120.cos + 0.5).abs() < 1e-6, "{c120:?}");
+        let capped = c120.plus(Cone::from_sin(1.0));
+        assert_eq!((capped.cos, capped.sin), (-1.0, 0.0));
+        // The chord of 60° is 1 (an equilateral triangle with two unit sides).
+        assert!((chord(c60) - 1.0).abs() < 1e-6);
     }
 
     #[test]
@@ -493,8 +602,9 @@ mod tests {
         // the largest curvature term (n(n−1)c^(n−2)(1 − c²) peaks at about 0.74·n), so the
         // bound is exactly ½·n·Φ².
         let phi = 0.01;
-        let x = Spread { cone: phi, speed: phi, accel: 0.0 };
-        let e = lobe_curvature_bound(100.0, 0.99, 1.0, x, Spread::default());
+        let x = Spread { cone: Cone::from_sin(phi), speed: phi, accel: 0.0 };
+        let lo = (0.99, math::powf(0.99_f32, 100.0));
+        let e = lobe_curvature_bound(100.0, lo, (1.0, 1.0), x, Spread::NONE);
         let expect = 0.5 * 100.0 * phi * phi;
         assert!((e - expect).abs() <= 1e-6 * expect, "{e} vs {expect}");
     }

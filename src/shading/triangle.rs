@@ -106,8 +106,14 @@ impl Triangle {
         if g.dot(sum) < 0.0 {
             g = -g;
         }
-        let fallback = unit_or(sum, unit_or(n0, unit_or(n1, unit_or(n2, Vec3::Z))));
-        unit_or(g, fallback)
+        let len2 = g.length_squared();
+        if len2 > f32::MIN_POSITIVE && len2.is_finite() {
+            g / math::sqrt(len2)
+        } else if g.is_nan() {
+            g
+        } else {
+            degenerate_face_normal(sum, self.normals)
+        }
     }
 
     /// The position at barycentric weights `bary = (w₀, w₁, w₂)`: `w₀·p₀ + w₁·p₁ + w₂·p₂`.
@@ -157,6 +163,14 @@ impl Triangle {
         let [n0, n1, n2] = self.normals;
         ([unit_or(n0, face), unit_or(n1, face), unit_or(n2, face)], face)
     }
+}
+
+/// The face normal of a zero-area triangle: the mean vertex normal, else the first
+/// usable vertex normal, else `+z`.
+#[cold]
+fn degenerate_face_normal(sum: Vec3, normals: [Vec3; 3]) -> Vec3 {
+    let [n0, n1, n2] = normals;
+    unit_or(sum, unit_or(n0, unit_or(n1, unit_or(n2, Vec3::Z))))
 }
 
 /// `normalize(Σ wᵢ·nᵢ)`, or `face` where the sum cancels (see [`Triangle::normal_at`]).
