@@ -78,6 +78,7 @@ mod math;
 mod single;
 
 pub mod f64;
+pub mod power;
 pub mod srgb;
 
 pub use single::*;

@@ -1,0 +1,173 @@
+//! Integer exponents by repeated squaring: `x^n = ∏ x^(2^i)` over the set bits `i` of `n`.
+//!
+//! `⌊log2 n⌋` squarings and `popcount(n) − 1` multiplications (`n = 50 = 110010₂`: 5 + 2),
+//! no transcendental at all. Each rounding is relative, and squaring doubles the relative
+//! error already there, so in f32 the error grows to about `n·2⁻²⁴`; in f64 the same
+//! growth stays below `n·2⁻⁵³`, and one final rounding to f32 gives ≤ 1 ulp. Every partial
+//! product is `≥ x^n`, so nothing underflows before the result does.
+
+use super::{LANES, PowerKernel, clamp_unit, sanitize_exponent};
+
+/// The largest exponent accepted: f32 integers are exact up to 2²⁴.
+const MAX_N: f32 = 16_777_216.0;
+
+/// The integer exponent, if `n` (after the usual clamp) is one in `[0, 2²⁴]`.
+fn integer_exponent(n: f32) -> Option<u32> {
+    let n = sanitize_exponent(n);
+    // `n as u32` is exact here: n is integral and ≤ 2²⁴.
+    (n <= MAX_N && n == (n as u32) as f32).then_some(n as u32)
+}
+
+/// `clamp(x, 0, 1)^n` by repeated squaring in f32, for integer `n ∈ [0, 2²⁴]`.
+///
+/// Reference: the f64 `x^n`. Measured worst error: relative ≈ 0.6·`n`·2⁻²⁴ (e.g. 3.4e-5 at
+/// `n = 1000`, `x` near 1), below the 8-bit, 10-bit and f16 tolerances for
+/// `n ≤ 4000`; ulp error ≈ 0.6·`n` (so the f32 reference tier only for `n ≤ 6`). Exact for
+/// `n ≤ 2` up to one rounding. `x = 0 → 0` (`n ≥ 1`), `x ≥ 1 → 1`, `n = 0 → 1`; huge `n`
+/// underflows smoothly to 0 (results below `2⁻¹²⁶` go through subnormals). Cheapest kernel
+/// for integer `n`: `⌊log2 n⌋ + popcount(n) − 1` multiplications.
+///
+/// ```
+/// use phong::power::{Integer, PowerKernel};
+/// let k = Integer::new(5.0).unwrap();
+/// assert_eq!(k.pow(0.5), 0.03125); // 2⁻⁵, every product exact
+/// assert!(Integer::new(2.5).is_none()); // not an integer
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Integer {
+    n: u32,
+}
+
+impl Integer {
+    /// The kernel for an integer exponent `n ∈ [0, 2²⁴]` (after `clamp(n, 0, f32::MAX)`,
+    /// NaN as 0); `None` if `n` is not an integer or too large.
+    ///
+    /// ```
+    /// use phong::power::{Integer, PowerKernel};
+    /// assert_eq!(Integer::new(128.0).unwrap().exponent(), 128.0);
+    /// assert!(Integer::new(1e9).is_none());
+    /// ```
+    #[must_use]
+    pub fn new(n: f32) -> Option<Integer> {
+        integer_exponent(n).map(|n| Integer { n })
+    }
+}
+
+impl PowerKernel for Integer {
+    fn exponent(&self) -> f32 {
+        self.n as f32
+    }
+    fn name(&self) -> &'static str {
+        "integer"
+    }
+    #[inline(always)]
+    fn pow_block<const FMA: bool>(&self, xs: &mut [f32; LANES]) {
+        // Bits outer, lanes inner: the lane loops are what gets vectorised.
+        let mut base = xs.map(clamp_unit);
+        let mut acc = [1.0_f32; LANES];
+        let mut m = self.n;
+        while m != 0 {
+            if m & 1 != 0 {
+                for (a, b) in acc.iter_mut().zip(&base) {
+                    *a *= *b;
+                }
+            }
+            m >>= 1;
+            if m != 0 {
+                for b in base.iter_mut() {
+                    *b *= *b;
+                }
+            }
+        }
+        *xs = acc;
+    }
+}
+
+/// `clamp(x, 0, 1)^n` by repeated squaring in f64, rounded once to f32, for integer
+/// `n ∈ [0, 2²⁴]`: the [`Precision::F32Reference`](super::Precision) kernel for integer `n`.
+///
+/// Reference: the f64 `x^n`. Measured worst error: 0.50 ulp for every `n` tested (the f64
+/// products are good to `n·2⁻⁵³`), subnormal results included. Edge behaviour as
+/// [`Integer`]. About twice [`Integer`]'s work (8 f64 lanes per AVX-512 register) and still
+/// far cheaper than a `powf`.
+///
+/// ```
+/// use phong::power::{IntegerWide, PowerKernel};
+/// let k = IntegerWide::new(3.0).unwrap();
+/// assert_eq!(k.pow(0.1), 0.001); // 0.1³ = 1e-3, correctly rounded to f32
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct IntegerWide {
+    n: u32,
+}
+
+impl IntegerWide {
+    /// The kernel for an integer exponent `n ∈ [0, 2²⁴]`; `None` otherwise (see
+    /// [`Integer::new`]).
+    ///
+    /// ```
+    /// use phong::power::IntegerWide;
+    /// assert!(IntegerWide::new(50.0).is_some());
+    /// assert!(IntegerWide::new(0.5).is_none());
+    /// ```
+    #[must_use]
+    pub fn new(n: f32) -> Option<IntegerWide> {
+        integer_exponent(n).map(|n| IntegerWide { n })
+    }
+}
+
+impl PowerKernel for IntegerWide {
+    fn exponent(&self) -> f32 {
+        self.n as f32
+    }
+    fn name(&self) -> &'static str {
+        "integer-wide"
+    }
+    #[inline(always)]
+    fn pow_block<const FMA: bool>(&self, xs: &mut [f32; LANES]) {
+        let mut base = xs.map(|x| f64::from(clamp_unit(x)));
+        let mut acc = [1.0_f64; LANES];
+        let mut m = self.n;
+        while m != 0 {
+            if m & 1 != 0 {
+                for (a, b) in acc.iter_mut().zip(&base) {
+                    *a *= *b;
+                }
+            }
+            m >>= 1;
+            if m != 0 {
+                for b in base.iter_mut() {
+                    *b *= *b;
+                }
+            }
+        }
+        *xs = acc.map(|a| a as f32);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn hand_worked() {
+        let k = Integer::new(10.0).unwrap();
+        assert_eq!(k.pow(0.5), 1.0 / 1024.0); // 2⁻¹⁰: exact
+        assert_eq!(k.pow(1.5), 1.0); // clamped
+        assert_eq!(k.pow(0.0), 0.0);
+        assert_eq!(Integer::new(0.0).unwrap().pow(0.0), 1.0); // 0^0
+        assert_eq!(IntegerWide::new(2.0).unwrap().pow(0.75), 0.5625);
+        // 0.5^200 = 2⁻²⁰⁰ underflows f32 to 0 (below half the smallest subnormal).
+        assert_eq!(IntegerWide::new(200.0).unwrap().pow(0.5), 0.0);
+        // 0.5^140 = 2⁻¹⁴⁰: a subnormal f32, exactly representable.
+        assert_eq!(IntegerWide::new(140.0).unwrap().pow(0.5), f32::from_bits(1 << 9));
+    }
+
+    #[test]
+    fn exponent_validation() {
+        assert_eq!(Integer::new(-4.0).unwrap().exponent(), 0.0); // negative reads as 0
+        assert!(Integer::new(16_777_216.0).is_some());
+        assert!(Integer::new(16_777_218.0).is_none());
+        assert!(IntegerWide::new(f32::INFINITY).is_none());
+    }
+}
