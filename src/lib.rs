@@ -77,6 +77,7 @@ mod lobe;
 mod math;
 mod single;
 
+pub mod batch;
 pub mod f64;
 pub mod power;
 pub mod srgb;

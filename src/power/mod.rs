@@ -55,7 +55,7 @@ mod integer;
 mod poly;
 mod precision;
 mod schlick;
-mod shade_with;
+pub(crate) mod shade_with;
 mod spherical_gaussian;
 mod table;
 

@@ -1,0 +1,451 @@
+//! The vectorised block loop of [`batch`](super) and its run-time CPU dispatch.
+//!
+//! Everything per lane is written as plain loops over `[f32; LANES]` arrays, free of
+//! branches that depend on the data (selects only), so the compiler turns each loop into
+//! one or a few vector instructions. `multiversion` compiles [`dispatch`] for AVX-512,
+//! AVX2+FMA and the baseline and picks one at run time (`std`) or at compile time (no
+//! `std`). Measured on the development machine (see `docs/performance.md`): the
+//! autovectorised AVX-512 clone uses 512-bit registers on a default build.
+
+#![allow(clippy::needless_range_loop, reason = "lane loops index several arrays in step; that is what vectorises")]
+
+use crate::power::shade_with::n_dot_h_scaled;
+use crate::power::{LANES, PowerKernel};
+use crate::{Attenuation, Light, Lighting, Material, Rgb, Source, Spot, Viewer};
+use glam::Vec3;
+
+use super::{Soa3, SoaRgbMut};
+
+/// Below this, squared lengths may have lost bits to underflow (as in the scalar code).
+const TINY: f32 = f32::MIN_POSITIVE / f32::EPSILON;
+/// Lights prepared once per call; more lights are prepared per block.
+const PREPARED: usize = 16;
+
+type Lanes = [f32; LANES];
+
+/// One light, with everything that is the same for all samples worked out once.
+#[derive(Clone, Copy, Debug)]
+enum Prepared {
+    /// Contributes nothing (zero factor or zero direction).
+    Off,
+    /// Directional: `L` and the factor are uniform. `half = (s, inv)` when the viewer is
+    /// infinite too: `N·H = (N·s)·inv`.
+    Directional { l: Vec3, e: Rgb, half: Option<(Vec3, f32)> },
+    /// Point light: `L`, distance and attenuation per sample.
+    Point { at: Vec3, color: Rgb, attenuation: Attenuation, spot: Option<Spot> },
+}
+
+/// The scene as the block loop reads it.
+#[derive(Debug)]
+pub(super) struct Scene<'a> {
+    lights: &'a [Light],
+    prepared: [Prepared; PREPARED],
+    viewer: Viewer,
+    ambient: Rgb,
+    diffuse: Rgb,
+    specular: Rgb,
+    specular_on: bool,
+    phong: bool,
+}
+
+/// `(s, 1/‖s‖)` such that `N·normalize(s) = (N·s')·inv`, rescaled when `‖s‖²` would
+/// under- or overflow; `(0, 0)` for `s = 0`.
+fn half_vector(s: Vec3) -> (Vec3, f32) {
+    let len2 = s.length_squared();
+    if (TINY..f32::INFINITY).contains(&len2) {
+        return (s, 1.0 / crate::math::sqrt(len2));
+    }
+    let m = s.abs().max_element();
+    if m == 0.0 || m.is_nan() {
+        return (Vec3::ZERO, 0.0);
+    }
+    let t = s / m;
+    (t, 1.0 / crate::math::sqrt(t.length_squared()))
+}
+
+fn prepare(light: &Light, viewer: Viewer) -> Prepared {
+    match light.source() {
+        Source::Directional { to_light } => {
+            let factor = light.spot().map_or(1.0, |s| s.factor(-to_light));
+            if factor == 0.0 || to_light == Vec3::ZERO {
+                return Prepared::Off;
+            }
+            let half = match viewer {
+                Viewer::Infinite(v) => Some(half_vector(to_light + v)),
+                Viewer::Local(_) => None,
+            };
+            Prepared::Directional { l: to_light, e: light.color() * factor, half }
+        }
+        Source::Point { position } => {
+            Prepared::Point { at: position, color: light.color(), attenuation: light.attenuation(), spot: light.spot() }
+        }
+    }
+}
+
+impl<'a> Scene<'a> {
+    pub(super) fn new(lighting: &Lighting<'a>, material: &Material) -> Scene<'a> {
+        let viewer = lighting.viewer();
+        let lights = lighting.lights();
+        let mut prepared = [Prepared::Off; PREPARED];
+        for (p, l) in prepared.iter_mut().zip(lights) {
+            *p = prepare(l, viewer);
+        }
+        let v_defined = match viewer {
+            Viewer::Infinite(v) => v != Vec3::ZERO,
+            Viewer::Local(_) => true,
+        };
+        Scene {
+            lights,
+            prepared,
+            viewer,
+            ambient: material.emission() + lighting.ambient() * material.ambient(),
+            diffuse: material.diffuse(),
+            specular: material.specular(),
+            specular_on: material.specular() != Rgb::BLACK && v_defined,
+            phong: material.lobe() == crate::Lobe::Phong,
+        }
+    }
+
+    /// Point lights and a local viewer read positions.
+    pub(super) fn needs_positions(&self) -> bool {
+        matches!(self.viewer, Viewer::Local(_))
+            || self.lights.iter().any(|l| matches!(l.source(), Source::Point { .. }))
+    }
+}
+
+/// `(‖v‖, v/‖v‖)` exactly as the scalar path (`length_and_unit`): direct when `‖v‖²` is a
+/// normal finite number, else rescaled by the largest component; `(0, 0)` for zero.
+#[cold]
+#[inline(never)]
+fn unit_scalar(v: Vec3) -> (f32, Vec3) {
+    let len2 = v.length_squared();
+    if (TINY..f32::INFINITY).contains(&len2) {
+        let len = crate::math::sqrt(len2);
+        return (len, v / len);
+    }
+    if v.is_nan() {
+        return (f32::NAN, Vec3::splat(f32::NAN));
+    }
+    let m = v.abs().max_element();
+    if m == 0.0 {
+        return (0.0, Vec3::ZERO);
+    }
+    let u = v / m;
+    let len_u = crate::math::sqrt(u.length_squared());
+    (m * len_u, u / len_u)
+}
+
+/// `(‖d‖, d/‖d‖)` per lane, dividing as the scalar path does; lanes whose squared length
+/// is zero, tiny, huge or NaN are redone by [`unit_scalar`].
+#[inline(always)]
+fn unit_lanes(d: &[Lanes; 3]) -> (Lanes, [Lanes; 3]) {
+    let mut len = [0.0; LANES];
+    let mut odd = false;
+    for i in 0..LANES {
+        let l2 = d[0][i] * d[0][i] + d[1][i] * d[1][i] + d[2][i] * d[2][i];
+        odd |= !(TINY..f32::INFINITY).contains(&l2);
+        len[i] = crate::math::sqrt(l2);
+    }
+    let mut u = [[0.0; LANES]; 3];
+    for (uc, dc) in u.iter_mut().zip(d) {
+        for i in 0..LANES {
+            uc[i] = dc[i] / len[i];
+        }
+    }
+    if odd {
+        for i in 0..LANES {
+            let (l, v) = unit_scalar(Vec3::new(d[0][i], d[1][i], d[2][i]));
+            let l2 = d[0][i] * d[0][i] + d[1][i] * d[1][i] + d[2][i] * d[2][i];
+            if !(TINY..f32::INFINITY).contains(&l2) {
+                len[i] = l;
+                (u[0][i], u[1][i], u[2][i]) = (v.x, v.y, v.z);
+            }
+        }
+    }
+    (len, u)
+}
+
+/// The normal made unit as glam's `normalize` would, `n·(1/‖n‖)`; zero, tiny, huge and
+/// NaN lanes through [`unit_scalar`] (a zero normal stays zero: unlit).
+#[inline(always)]
+fn normalize_lanes(n: &mut [Lanes; 3]) {
+    let mut inv = [0.0; LANES];
+    let mut odd = false;
+    for i in 0..LANES {
+        let l2 = n[0][i] * n[0][i] + n[1][i] * n[1][i] + n[2][i] * n[2][i];
+        odd |= !(TINY..f32::INFINITY).contains(&l2);
+        inv[i] = 1.0 / crate::math::sqrt(l2);
+    }
+    let orig = if odd { Some(*n) } else { None };
+    for c in n.iter_mut() {
+        for i in 0..LANES {
+            c[i] *= inv[i];
+        }
+    }
+    if let Some(o) = orig {
+        for i in 0..LANES {
+            let l2 = o[0][i] * o[0][i] + o[1][i] * o[1][i] + o[2][i] * o[2][i];
+            if !(TINY..f32::INFINITY).contains(&l2) {
+                let (_, v) = unit_scalar(Vec3::new(o[0][i], o[1][i], o[2][i]));
+                (n[0][i], n[1][i], n[2][i]) = (v.x, v.y, v.z);
+            }
+        }
+    }
+}
+
+/// Per-block accumulators: diffuse and specular sums per channel.
+struct Sums {
+    diffuse: [Lanes; 3],
+    specular: [Lanes; 3],
+}
+
+/// Adds one light whose `N·L`, energy `e = colour·factor` and lobe base (per lane) are
+/// known: the gate, the diffuse term and the kernel. `spec` masks the highlight (the gate,
+/// and no highlight where `V` is undefined).
+#[inline(always)]
+#[allow(clippy::too_many_arguments, reason = "one inlined step of the block loop; the arguments are its registers")]
+fn add_light<K: PowerKernel, const FMA: bool>(
+    specular_on: bool,
+    kernel: &K,
+    sums: &mut Sums,
+    ndl: &Lanes,
+    e: &[Lanes; 3],
+    lit: &[bool; LANES],
+    spec: &[bool; LANES],
+    base: &mut Lanes,
+) {
+    for c in 0..3 {
+        for i in 0..LANES {
+            let d = sums.diffuse[c][i] + e[c][i] * ndl[i].clamp(0.0, 1.0);
+            sums.diffuse[c][i] = if lit[i] { d } else { sums.diffuse[c][i] };
+        }
+    }
+    if specular_on {
+        kernel.pow_block::<FMA>(base);
+        for c in 0..3 {
+            for i in 0..LANES {
+                let s = sums.specular[c][i] + e[c][i] * base[i];
+                sums.specular[c][i] = if spec[i] { s } else { sums.specular[c][i] };
+            }
+        }
+    }
+}
+
+/// The lobe base per lane for per-lane `L`: Phong's `R·V` with `R = 2(N·L)N − L`, or
+/// Blinn's `N·(L+V)/‖L+V‖` (lanes where `‖L+V‖²` under- or overflows redone by the exact
+/// scalar path). `v` per lane, or `v_uniform` when `None`.
+#[inline(always)]
+fn lobe_base(
+    phong: bool,
+    n: &[Lanes; 3],
+    l: &[Lanes; 3],
+    ndl: &Lanes,
+    v: Option<&[Lanes; 3]>,
+    v_uniform: Vec3,
+    base: &mut Lanes,
+) {
+    let vu = [[v_uniform.x; LANES], [v_uniform.y; LANES], [v_uniform.z; LANES]];
+    let v = v.unwrap_or(&vu);
+    if phong {
+        for i in 0..LANES {
+            let k = 2.0 * ndl[i];
+            let r = [n[0][i] * k - l[0][i], n[1][i] * k - l[1][i], n[2][i] * k - l[2][i]];
+            base[i] = r[0] * v[0][i] + r[1] * v[1][i] + r[2] * v[2][i];
+        }
+        return;
+    }
+    let mut odd = false;
+    for i in 0..LANES {
+        let s = [l[0][i] + v[0][i], l[1][i] + v[1][i], l[2][i] + v[2][i]];
+        let len2 = s[0] * s[0] + s[1] * s[1] + s[2] * s[2];
+        odd |= !(TINY..f32::INFINITY).contains(&len2);
+        base[i] = (n[0][i] * s[0] + n[1][i] * s[1] + n[2][i] * s[2]) / crate::math::sqrt(len2);
+    }
+    if odd {
+        for i in 0..LANES {
+            let s = Vec3::new(l[0][i] + v[0][i], l[1][i] + v[1][i], l[2][i] + v[2][i]);
+            if !(TINY..f32::INFINITY).contains(&s.length_squared()) {
+                base[i] = n_dot_h_scaled(Vec3::new(n[0][i], n[1][i], n[2][i]), s);
+            }
+        }
+    }
+}
+
+/// Shades one block of [`LANES`] samples: unit normals `n` (already normalised), positions
+/// `p` if the scene needs them; writes RGB into `out`.
+#[inline(always)]
+fn block<K: PowerKernel, const FMA: bool>(
+    scene: &Scene<'_>,
+    kernel: &K,
+    n: &[Lanes; 3],
+    p: Option<&[Lanes; 3]>,
+    out: &mut [Lanes; 3],
+) {
+    let zero = [[0.0; LANES]; 3];
+    let mut sums = Sums { diffuse: zero, specular: zero };
+    // V per lane for a local viewer (zero where undefined: no highlight there).
+    let local_v = match (scene.viewer, p) {
+        (Viewer::Local(eye), Some(p)) => {
+            let mut d = [[0.0; LANES]; 3];
+            for i in 0..LANES {
+                d[0][i] = eye.x - p[0][i];
+                d[1][i] = eye.y - p[1][i];
+                d[2][i] = eye.z - p[2][i];
+            }
+            Some(unit_lanes(&d).1)
+        }
+        _ => None,
+    };
+    let v_uniform = match scene.viewer {
+        Viewer::Infinite(v) => v,
+        Viewer::Local(_) => Vec3::ZERO,
+    };
+    let mut extra;
+    for (idx, light) in scene.lights.iter().enumerate() {
+        let prep = match scene.prepared.get(idx) {
+            Some(p) => p,
+            None => {
+                extra = prepare(light, scene.viewer);
+                &extra
+            }
+        };
+        let mut ndl = [0.0; LANES];
+        let mut lit = [false; LANES];
+        let mut base = [0.0; LANES];
+        let mut e = [[0.0; LANES]; 3];
+        match *prep {
+            Prepared::Off => continue,
+            Prepared::Directional { l, e: el, half } => {
+                for i in 0..LANES {
+                    ndl[i] = n[0][i] * l.x + n[1][i] * l.y + n[2][i] * l.z;
+                    // Not `ndl > 0`: a NaN N·L must pass the gate to show in the result.
+                    lit[i] = ndl[i] > 0.0 || ndl[i].is_nan();
+                }
+                for i in 0..LANES {
+                    (e[0][i], e[1][i], e[2][i]) = (el.r, el.g, el.b);
+                }
+                if scene.specular_on {
+                    let l_lanes = [[l.x; LANES], [l.y; LANES], [l.z; LANES]];
+                    match (half, &local_v) {
+                        (Some((s, inv)), _) if !scene.phong => {
+                            for i in 0..LANES {
+                                base[i] = (n[0][i] * s.x + n[1][i] * s.y + n[2][i] * s.z) * inv;
+                            }
+                        }
+                        (_, v) => lobe_base(scene.phong, n, &l_lanes, &ndl, v.as_ref(), v_uniform, &mut base),
+                    }
+                }
+            }
+            Prepared::Point { at, color, attenuation, spot } => {
+                let Some(p) = p else { continue };
+                let mut d = [[0.0; LANES]; 3];
+                for i in 0..LANES {
+                    d[0][i] = at.x - p[0][i];
+                    d[1][i] = at.y - p[1][i];
+                    d[2][i] = at.z - p[2][i];
+                }
+                let (dist, l) = unit_lanes(&d);
+                let mut factor = [0.0; LANES];
+                for i in 0..LANES {
+                    factor[i] =
+                        1.0 / (attenuation.constant + dist[i] * (attenuation.linear + dist[i] * attenuation.quadratic));
+                }
+                if let Some(s) = spot {
+                    for i in 0..LANES {
+                        factor[i] *= s.factor(Vec3::new(-l[0][i], -l[1][i], -l[2][i]));
+                    }
+                }
+                for i in 0..LANES {
+                    ndl[i] = n[0][i] * l[0][i] + n[1][i] * l[1][i] + n[2][i] * l[2][i];
+                    lit[i] = (ndl[i] > 0.0 || ndl[i].is_nan()) && factor[i] != 0.0;
+                    e[0][i] = color.r * factor[i];
+                    e[1][i] = color.g * factor[i];
+                    e[2][i] = color.b * factor[i];
+                }
+                if scene.specular_on {
+                    lobe_base(scene.phong, n, &l, &ndl, local_v.as_ref(), v_uniform, &mut base);
+                }
+            }
+        }
+        let mut spec = lit;
+        if let Some(v) = &local_v {
+            // No highlight where V is undefined (the sample is at the eye).
+            for i in 0..LANES {
+                spec[i] = lit[i] && !(v[0][i] == 0.0 && v[1][i] == 0.0 && v[2][i] == 0.0);
+            }
+        }
+        add_light::<K, FMA>(scene.specular_on, kernel, &mut sums, &ndl, &e, &lit, &spec, &mut base);
+    }
+    let (a, kd, ks) = (scene.ambient, scene.diffuse, scene.specular);
+    for i in 0..LANES {
+        out[0][i] = a.r + sums.diffuse[0][i] * kd.r + sums.specular[0][i] * ks.r;
+        out[1][i] = a.g + sums.diffuse[1][i] * kd.g + sums.specular[1][i] * ks.g;
+        out[2][i] = a.b + sums.diffuse[2][i] * kd.b + sums.specular[2][i] * ks.b;
+    }
+}
+
+/// Loads block `i` of three slices into lane arrays.
+#[inline(always)]
+fn load(s: Soa3<'_>, at: usize, len: usize) -> [Lanes; 3] {
+    let mut a = [[0.0; LANES]; 3];
+    a[0][..len].copy_from_slice(&s.x[at..at + len]);
+    a[1][..len].copy_from_slice(&s.y[at..at + len]);
+    a[2][..len].copy_from_slice(&s.z[at..at + len]);
+    a
+}
+
+/// All blocks; the last one padded with zero normals (unlit) and stored partially.
+#[inline(always)]
+fn blocks<K: PowerKernel, const FMA: bool>(
+    scene: &Scene<'_>,
+    kernel: &K,
+    normals: Soa3<'_>,
+    positions: Option<Soa3<'_>>,
+    out: SoaRgbMut<'_>,
+) {
+    let total = out.r.len();
+    let mut at = 0;
+    while at < total {
+        let len = LANES.min(total - at);
+        let mut n = load(normals, at, len);
+        normalize_lanes(&mut n);
+        let p = positions.map(|p| load(p, at, len));
+        let mut o = [[0.0; LANES]; 3];
+        block::<K, FMA>(scene, kernel, &n, p.as_ref(), &mut o);
+        out.r[at..at + len].copy_from_slice(&o[0][..len]);
+        out.g[at..at + len].copy_from_slice(&o[1][..len]);
+        out.b[at..at + len].copy_from_slice(&o[2][..len]);
+        at += len;
+    }
+}
+
+/// The block loop compiled per CPU target, chosen at run time with `std`.
+#[multiversion::multiversion(targets(
+    "x86_64+avx512f+avx512vl+avx512dq+avx512bw+avx2+fma+bmi1+bmi2+lzcnt+popcnt",
+    "x86_64+avx2+fma+bmi1+bmi2+lzcnt+popcnt",
+    "aarch64+neon",
+))]
+fn dispatch<K: PowerKernel>(
+    scene: &Scene<'_>,
+    kernel: &K,
+    normals: Soa3<'_>,
+    positions: Option<Soa3<'_>>,
+    out: SoaRgbMut<'_>,
+) {
+    if multiversion::target::target_cfg_f!(target_feature = "fma") {
+        blocks::<K, true>(scene, kernel, normals, positions, out);
+    } else {
+        blocks::<K, false>(scene, kernel, normals, positions, out);
+    }
+}
+
+/// Runs the dispatched block loop (lengths already checked by the caller).
+pub(super) fn run<K: PowerKernel>(
+    scene: &Scene<'_>,
+    kernel: &K,
+    normals: Soa3<'_>,
+    positions: Option<Soa3<'_>>,
+    out: SoaRgbMut<'_>,
+) {
+    dispatch(scene, kernel, normals, positions, out);
+}

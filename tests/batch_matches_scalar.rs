@@ -1,0 +1,171 @@
+//! The batch path equals the scalar `Lighting::shade_with` within the kernel's error.
+//!
+//! Scenes are drawn from a fixed-seed generator: 1 to 16 lights (directional, point,
+//! attenuated, spot), both lobes, infinite and local viewers, every kernel, unnormalised
+//! normals, lengths that are not multiples of the 16-lane block.
+
+use glam::Vec3;
+use phong::batch::{BatchError, Soa3, SoaRgbMut, shade, shade_at, shade_kernel};
+use phong::power::{Kernel, PowerKernel, Precision};
+use phong::{Light, Lighting, Lobe, Material, Rgb, Viewer};
+
+/// xorshift64*: deterministic, good enough to spread test inputs.
+struct Rng(u64);
+impl Rng {
+    fn next(&mut self) -> f32 {
+        self.0 ^= self.0 >> 12;
+        self.0 ^= self.0 << 25;
+        self.0 ^= self.0 >> 27;
+        ((self.0.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 40) as f32) / (1u64 << 24) as f32
+    }
+    fn signed(&mut self) -> f32 {
+        2.0 * self.next() - 1.0
+    }
+    fn vec(&mut self) -> Vec3 {
+        Vec3::new(self.signed(), self.signed(), self.signed())
+    }
+}
+
+fn light(rng: &mut Rng) -> Light {
+    let color = Rgb::new(rng.next(), rng.next(), rng.next());
+    match (rng.next() * 4.0) as u32 {
+        0 | 1 => Light::directional(rng.vec(), color),
+        2 => Light::point(rng.vec() * 4.0, color).with_attenuation(1.0, 0.2 * rng.next(), 0.1 * rng.next()).unwrap(),
+        _ => Light::point(rng.vec() * 4.0, color).with_spot(rng.vec(), 0.3 + rng.next(), 4.0 * rng.next()).unwrap(),
+    }
+}
+
+struct Case {
+    lights: Vec<Light>,
+    viewer: Viewer,
+    material: Material,
+    normals: [Vec<f32>; 3],
+    positions: [Vec<f32>; 3],
+}
+
+fn case(rng: &mut Rng, n_lights: usize, lobe: Lobe, local: bool, shininess: f32, len: usize) -> Case {
+    let lights = (0..n_lights).map(|_| light(rng)).collect();
+    let viewer = if local { Viewer::Local(Vec3::new(0.0, 0.0, 5.0)) } else { Viewer::Infinite(rng.vec()) };
+    let material = Material::new(Rgb::splat(0.1), Rgb::splat(0.6), Rgb::splat(0.5), shininess).unwrap().with_lobe(lobe);
+    let mut normals = [vec![], vec![], vec![]];
+    let mut positions = [vec![], vec![], vec![]];
+    for _ in 0..len {
+        // Unnormalised: length in about [0.3, 1.7].
+        let n = rng.vec();
+        let p = rng.vec();
+        for c in 0..3 {
+            normals[c].push(n[c]);
+            positions[c].push(p[c]);
+        }
+    }
+    Case { lights, viewer, material, normals, positions }
+}
+
+fn soa(v: &[Vec<f32>; 3]) -> Soa3<'_> {
+    Soa3 { x: &v[0], y: &v[1], z: &v[2] }
+}
+
+fn check(c: &Case, k: &Kernel) {
+    let len = c.normals[0].len();
+    let scene = Lighting::new(Rgb::splat(0.2), &c.lights, c.viewer);
+    let (mut r, mut g, mut b) = (vec![0.0; len], vec![0.0; len], vec![0.0; len]);
+    shade_kernel(
+        &scene,
+        &c.material,
+        k,
+        soa(&c.normals),
+        Some(soa(&c.positions)),
+        SoaRgbMut { r: &mut r, g: &mut g, b: &mut b },
+    )
+    .unwrap();
+    // Energy scale of the highlight: ks·Σ|colour| (factors ≤ 1 here).
+    let scale: f32 = c.lights.iter().map(|l| l.color().max_channel()).sum::<f32>() * 0.5 + 1.0;
+    let n = k.exponent();
+    let kernel_err = k.error_bound().map_or(0.0, |e| e.relative);
+    // Kernel error (FMA or not, on either side) + the base's few-ulp difference times n.
+    let tol = scale * (2.0 * kernel_err + (n + 1.0) * 2f32.powi(-20)) + 1e-6;
+    for i in 0..len {
+        let nn = Vec3::new(c.normals[0][i], c.normals[1][i], c.normals[2][i]);
+        let p = Vec3::new(c.positions[0][i], c.positions[1][i], c.positions[2][i]);
+        let want = scene.shade_with(k, &c.material, p, nn.normalize());
+        let got = Rgb::new(r[i], g[i], b[i]);
+        let d = (got - want).abs().max_channel();
+        assert!(
+            d <= tol,
+            "{} n = {n}, sample {i}: normal {nn:?}, position {p:?}, lights {:?}, viewer {:?}, lobe {:?}: \
+             batch {got:?}, scalar {want:?}, |diff| {d:e} > {tol:e}",
+            k.name(),
+            c.lights,
+            c.viewer,
+            c.material.lobe()
+        );
+    }
+}
+
+#[test]
+fn batch_equals_scalar_for_every_kernel_lobe_and_viewer() {
+    let mut rng = Rng(0x9e37_79b9_7f4a_7c15);
+    for (n_lights, len) in [(1, 37), (2, 16), (5, 33), (16, 21)] {
+        for lobe in [Lobe::BlinnPhong, Lobe::Phong] {
+            for local in [false, true] {
+                for shininess in [0.5, 5.0, 50.0, 1000.0] {
+                    let c = case(&mut rng, n_lights, lobe, local, shininess, len);
+                    for k in Kernel::every(shininess) {
+                        check(&c, &k);
+                    }
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn many_lights_beyond_the_prepared_sixteen() {
+    let mut rng = Rng(42);
+    let c = case(&mut rng, 20, Lobe::BlinnPhong, false, 10.0, 19);
+    check(&c, &Precision::F32Reference.kernel(10.0));
+}
+
+#[test]
+fn edge_samples_zero_nan_and_mirror() {
+    let lights = [Light::directional(Vec3::new(0.0, 0.6, 0.8), Rgb::WHITE)];
+    let scene = Lighting::new(Rgb::splat(0.5), &lights, Viewer::Infinite(Vec3::new(0.0, -0.6, 0.8)));
+    let m = Material::new(Rgb::splat(0.5), Rgb::splat(0.5), Rgb::splat(0.5), 50.0).unwrap();
+    // Zero normal: unlit (ambient 0.25); NaN normal: NaN; N = +z: mirror, lobe 1:
+    // 0.25 + 0.5·0.8 + 0.5·1 = 1.15; N = −2z: facing away (0.25).
+    let x = [0.0, f32::NAN, 0.0, 0.0];
+    let y = [0.0, 0.0, 0.0, 0.0];
+    let z = [0.0, 1.0, 1.0, -2.0];
+    let (mut r, mut g, mut b) = ([0.0; 4], [0.0; 4], [0.0; 4]);
+    let k = shade_at(
+        &scene,
+        &m,
+        Precision::F16,
+        Soa3 { x: &x, y: &y, z: &z },
+        None,
+        SoaRgbMut { r: &mut r, g: &mut g, b: &mut b },
+    )
+    .unwrap();
+    assert_eq!(k.name(), "integer");
+    assert_eq!(r[0], 0.25, "zero normal");
+    assert!(r[1].is_nan(), "NaN normal gave {}", r[1]);
+    assert!((r[2] - 1.15).abs() < 1e-6, "mirror: {}", r[2]);
+    assert_eq!(r[3], 0.25, "facing away");
+}
+
+#[test]
+fn refusals_write_nothing() {
+    let lights = [Light::point(Vec3::Z, Rgb::WHITE)];
+    let scene = Lighting::new(Rgb::BLACK, &lights, Viewer::OPENGL_DEFAULT);
+    let m = Material::OPENGL_DEFAULT;
+    let k = Kernel::every(1.0).next().unwrap();
+    let one = [1.0];
+    let (mut r, mut g, mut b) = ([7.0], [7.0], [7.0]);
+    let n = Soa3 { x: &one, y: &one, z: &one };
+    let e = shade(&scene, &m, &k, n, None, SoaRgbMut { r: &mut r, g: &mut g, b: &mut b });
+    assert_eq!(e, Err(BatchError::PositionsRequired));
+    let short = Soa3 { x: &one, y: &[], z: &one };
+    let e = shade(&scene, &m, &k, short, Some(n), SoaRgbMut { r: &mut r, g: &mut g, b: &mut b });
+    assert_eq!(e, Err(BatchError::LengthMismatch));
+    assert_eq!(r, [7.0]);
+}
