@@ -30,6 +30,28 @@ pub(crate) fn unit_or_zero(v: Vec3) -> Vec3 {
     length_and_unit(v).1
 }
 
+/// `(‖to − from‖, (to − from)/‖to − from‖)` for two points, also where the difference
+/// of two finite points overflows f32 (e.g. `3e38 − (−3e38)`): then both are halved first
+/// (exact for such magnitudes) and the length doubled, so the direction stays exact and
+/// the length becomes `+∞` only if it truly exceeds `Real::MAX`. Zero for equal points;
+/// NaN in, NaN out; an infinite point gives NaN (no single direction).
+#[inline]
+pub(crate) fn length_and_unit_between(to: Vec3, from: Vec3) -> (Real, Vec3) {
+    let d = to - from;
+    if d.is_finite() || !(to.is_finite() && from.is_finite()) {
+        length_and_unit(d)
+    } else {
+        overflowed_difference(to, from)
+    }
+}
+
+/// [`length_and_unit_between`] for finite points whose difference overflowed.
+#[cold]
+fn overflowed_difference(to: Vec3, from: Vec3) -> (Real, Vec3) {
+    let (half, unit) = length_and_unit(to * 0.5 - from * 0.5);
+    (half * 2.0, unit)
+}
+
 /// The slow, exact-in-direction path for tiny, huge, zero, infinite and NaN vectors.
 #[cold]
 fn length_and_unit_scaled(v: Vec3) -> (Real, Vec3) {
@@ -63,6 +85,21 @@ mod tests {
         assert_eq!(unit_or_zero(Vec3::new(3.0 * s, 0.0, 4.0 * s)), Vec3::new(0.6, 0.0, 0.8));
         let h = Real::MAX / 8.0; // squares overflow to infinity
         assert_eq!(unit_or_zero(Vec3::new(3.0 * h, 4.0 * h, 0.0)), Vec3::new(0.6, 0.8, 0.0));
+    }
+
+    #[test]
+    fn overflowing_differences_keep_their_direction() {
+        // 0.75·MAX − (−0.75·MAX) = 1.5·MAX overflows; the direction is +x, the length ∞.
+        let a = Vec3::new(0.75 * Real::MAX, 0.0, 0.0);
+        assert_eq!(length_and_unit_between(a, -a), (Real::INFINITY, Vec3::X));
+        // (0, 0.75·MAX, 0.5·MAX) − (0, −0.75·MAX, −0.5·MAX): direction (0, 3, 2)/√13.
+        let b = Vec3::new(0.0, 0.75 * Real::MAX, 0.5 * Real::MAX);
+        let (d, u) = length_and_unit_between(b, -b);
+        assert_eq!(d, Real::INFINITY);
+        let e = Vec3::new(0.0, 3.0, 2.0) / math::sqrt(13.0 as Real);
+        assert!((u - e).abs().max_element() <= 2.0 * Real::EPSILON, "{u:?}");
+        assert_eq!(length_and_unit_between(Vec3::new(0.0, 3.0, 4.0), Vec3::ZERO), (5.0, Vec3::new(0.0, 0.6, 0.8)));
+        assert!(length_and_unit_between(Vec3::splat(Real::INFINITY), Vec3::ZERO).1.is_nan());
     }
 
     #[test]

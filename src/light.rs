@@ -1,7 +1,7 @@
 //! Light sources: directional and point lights, distance attenuation and spot cones,
 //! with OpenGL's fixed-function semantics and one colour per light, as in the seed.
 
-use super::direction::{length_and_unit, unit_or_zero};
+use super::direction::{length_and_unit_between, unit_or_zero};
 use super::error::{LightError, ParameterError, finite_non_negative};
 use super::real::{Real, Vec3, consts};
 use super::rgb::Rgb;
@@ -44,7 +44,8 @@ impl Attenuation {
 
     /// The factor `1 / (kc + kl·d + kq·d²)` at distance `d` ≥ 0.
     ///
-    /// In (0, 1/kc]; `+∞` when the denominator is 0 (`kc = 0` at `d = 0`: the point is
+    /// In (0, 1/kc]; at `d = +∞` the limit (0, or `1/kc` without distance terms, never
+    /// NaN); `+∞` when the denominator is 0 (`kc = 0` at `d = 0`: the point is
     /// at the light, where [`Lighting::shade`](super::Lighting::shade) gives the light no
     /// direction and so no contribution).
     ///
@@ -57,6 +58,11 @@ impl Attenuation {
     #[inline]
     #[must_use]
     pub fn factor(&self, d: Real) -> Real {
+        if d == Real::INFINITY {
+            // Horner's form below would make 0·∞ = NaN for a zero `kl` or `kq`: the limit
+            // is 0 if any distance term is on, else 1/kc.
+            return if self.linear > 0.0 || self.quadratic > 0.0 { 0.0 } else { 1.0 / self.constant };
+        }
         1.0 / (self.constant + d * (self.linear + d * self.quadratic))
     }
 }
@@ -381,7 +387,7 @@ impl Light {
         let (to_light, distance, attenuation) = match self.source {
             Source::Directional { to_light } => (to_light, Real::INFINITY, 1.0),
             Source::Point { position: light_at } => {
-                let (d, l) = length_and_unit(light_at - position);
+                let (d, l) = length_and_unit_between(light_at, position);
                 (l, d, self.attenuation.factor(d))
             }
         };
@@ -414,6 +420,20 @@ mod tests {
         // Directional lights ignore attenuation.
         let d = Light::directional(Vec3::Y, Rgb::WHITE).with_attenuation(1.0, 0.5, 0.25).unwrap();
         assert_eq!(d.incident(Vec3::ZERO).factor, 1.0);
+    }
+
+    #[test]
+    fn attenuation_at_infinite_distance_is_the_limit() {
+        // Found by tests/bad_input.rs: 0·∞ in Horner's form gave NaN here.
+        assert_eq!(Attenuation::NONE.factor(Real::INFINITY), 1.0);
+        let a = Attenuation { constant: 2.0, linear: 0.0, quadratic: 0.0 };
+        assert_eq!(a.factor(Real::INFINITY), 0.5);
+        let q = Attenuation { constant: 1.0, linear: 0.0, quadratic: 1.0 };
+        assert_eq!(q.factor(Real::INFINITY), 0.0);
+        // A light 1.5·MAX away (finite points, overflowing difference): still no NaN.
+        let far = Light::point(Vec3::new(0.75 * Real::MAX, 0.0, 0.0), Rgb::WHITE);
+        let i = far.incident(Vec3::new(-0.75 * Real::MAX, 0.0, 0.0));
+        assert_eq!((i.to_light, i.distance, i.factor), (Vec3::X, Real::INFINITY, 1.0));
     }
 
     #[test]

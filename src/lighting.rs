@@ -177,20 +177,22 @@ impl<'a> Lighting<'a> {
             if n_dot_l <= 0.0 || incident.factor == 0.0 {
                 continue;
             }
-            let e = light.color * incident.factor;
+            // ∞·0 → 0 (not NaN) here and below: a light colour times a huge factor (an
+            // inverse-square light very close) can overflow where a factor is exactly 0.
+            let e = light.color.mul_limit(Rgb::splat(incident.factor));
             diffuse += e * n_dot_l.clamp(0.0, 1.0);
             if specular_on {
                 let lobe = match material.lobe {
                     Lobe::BlinnPhong => blinn_phong_lit(normal, l, v, material.shininess),
                     Lobe::Phong => phong_lit(normal, l, v, n_dot_l, material.shininess),
                 };
-                specular += e * lobe;
+                specular += e.mul_limit(Rgb::splat(lobe));
             }
         }
         ShadeParts {
             ambient: material.emission + self.ambient * material.ambient,
-            diffuse: diffuse * material.diffuse,
-            specular: specular * material.specular,
+            diffuse: diffuse.mul_limit(material.diffuse),
+            specular: specular.mul_limit(material.specular),
         }
     }
 }

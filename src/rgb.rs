@@ -151,6 +151,16 @@ impl Rgb {
         self.r.is_finite() && self.g.is_finite() && self.b.is_finite()
     }
 
+    /// `self ⊙ k`, except that an overflowed `∞ · 0` gives 0 instead of NaN.
+    ///
+    /// Where a sum of finite terms has overflowed to `∞` and is then scaled by a
+    /// reflectance of exactly 0, the exact product of the finite terms is 0: NaN there
+    /// would turn finite input into a NaN colour. A NaN factor still gives NaN.
+    #[inline(always)]
+    pub(crate) fn mul_limit(self, k: Rgb) -> Rgb {
+        Rgb::new(mul_limit(self.r, k.r), mul_limit(self.g, k.g), mul_limit(self.b, k.b))
+    }
+
     /// `true` when any channel is NaN.
     ///
     /// ```
@@ -161,6 +171,13 @@ impl Rgb {
     pub fn is_nan(self) -> bool {
         self.r.is_nan() || self.g.is_nan() || self.b.is_nan()
     }
+}
+
+/// `a·b`, with the NaN of `∞ · 0` (non-NaN factors) replaced by 0.
+#[inline(always)]
+pub(crate) fn mul_limit(a: Real, b: Real) -> Real {
+    let p = a * b;
+    if p.is_nan() && !a.is_nan() && !b.is_nan() { 0.0 } else { p }
 }
 
 impl Add for Rgb {

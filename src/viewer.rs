@@ -1,6 +1,6 @@
 //! The viewer: where `V`, the direction toward the eye, comes from.
 
-use super::direction::unit_or_zero;
+use super::direction::{length_and_unit_between, unit_or_zero};
 use super::real::Vec3;
 
 /// Where the eye is, which fixes `V` (unit, from the surface toward the viewer).
@@ -53,7 +53,7 @@ impl Viewer {
     pub fn to_viewer(self, position: Vec3) -> Vec3 {
         match self {
             Viewer::Infinite(d) => unit_or_zero(d),
-            Viewer::Local(eye) => unit_or_zero(eye - position),
+            Viewer::Local(eye) => length_and_unit_between(eye, position).1,
         }
     }
 
@@ -71,7 +71,7 @@ impl Viewer {
     pub(crate) fn direction_if_normalized(self, position: Vec3) -> Vec3 {
         match self {
             Viewer::Infinite(d) => d,
-            Viewer::Local(eye) => unit_or_zero(eye - position),
+            Viewer::Local(eye) => length_and_unit_between(eye, position).1,
         }
     }
 }

@@ -95,20 +95,21 @@ impl Lighting<'_> {
             if n_dot_l <= 0.0 || incident.factor == 0.0 {
                 continue;
             }
-            let e = light.color() * incident.factor;
+            // ∞·0 → 0, as in `shade_parts`.
+            let e = light.color().mul_limit(Rgb::splat(incident.factor));
             diffuse += e * n_dot_l.clamp(0.0, 1.0);
             if specular_on {
                 let base = match material.lobe() {
                     Lobe::BlinnPhong => n_dot_h(normal, l, v),
                     Lobe::Phong => (normal * (2.0 * n_dot_l) - l).dot(v),
                 };
-                specular += e * kernel.pow(base);
+                specular += e.mul_limit(Rgb::splat(kernel.pow(base)));
             }
         }
         ShadeParts {
             ambient: material.emission() + self.ambient() * material.ambient(),
-            diffuse: diffuse * material.diffuse(),
-            specular: specular * material.specular(),
+            diffuse: diffuse.mul_limit(material.diffuse()),
+            specular: specular.mul_limit(material.specular()),
         }
     }
 }
