@@ -4,7 +4,7 @@
 use super::direction::{length_and_unit_between, unit_or_zero};
 use super::error::{LightError, ParameterError, finite_non_negative};
 use super::real::{Real, Vec3, consts};
-use super::rgb::Rgb;
+use super::rgb::{Rgb, mul_limit};
 use crate::math;
 
 /// Where a [`Light`] is.
@@ -395,7 +395,8 @@ impl Light {
             Some(s) => s.factor(-to_light),
             None => 1.0,
         };
-        Incident { to_light, distance, factor: attenuation * spot }
+        // ∞·0 → 0: an attenuation that overflowed (kc ≈ 0 near the light) outside the cone.
+        Incident { to_light, distance, factor: mul_limit(attenuation, spot) }
     }
 }
 

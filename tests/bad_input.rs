@@ -438,6 +438,32 @@ fn overflow_regressions_give_no_nan() {
     let k = Exact::new(10.0);
     let c = Lighting::new(Rgb::BLACK, &near, Viewer::OPENGL_DEFAULT).shade_with(&k, &m, Vec3::ZERO, Vec3::Z);
     assert_eq!(c.r, 0.0, "{c:?}");
+    // 4. (Found by the fuzzer.) kc = 3.6e-43 overflows the attenuation to ∞, and a zero
+    //    spot direction gives spot factor 0: ∞·0 was a NaN factor; now 0, no light.
+    let spot = Light::point(Vec3::new(0.015, 0.0, 0.0), Rgb::WHITE)
+        .with_attenuation(3.57e-43, 0.0, 0.0)
+        .unwrap()
+        .with_spot(Vec3::ZERO, 0.0, 0.0)
+        .unwrap();
+    assert_eq!(spot.incident(Vec3::ZERO).factor, 0.0);
+    let c = Lighting::new(Rgb::BLACK, &[spot], Viewer::OPENGL_DEFAULT).shade(&m, Vec3::ZERO, Vec3::X);
+    assert_eq!(c, Rgb::BLACK);
+}
+
+/// Found by the fuzzer (`fuzz/`, area 0): a NaN normal with `L = −V` (here both zero)
+/// reached the "H undefined" branch, which returned 0 and so gave `0^0 = 1` (or 0),
+/// hiding the NaN the docs promise for NaN in N.
+#[test]
+fn nan_normal_with_opposite_light_and_viewer_is_nan() {
+    let n = Vec3::new(f32::NAN, 2.7e-43, 0.0);
+    for (l, v) in
+        [(Vec3::ZERO, Vec3::ZERO), (Vec3::Z, Vec3::NEG_Z), (Vec3::new(0.0, 0.6, 0.8), Vec3::new(0.0, -0.6, -0.8))]
+    {
+        for s in [0.0, 1.0, 50.0] {
+            let t = blinn_phong(n, l, v, s);
+            assert!(t.is_nan(), "blinn_phong({n}, {l}, {v}, {s}) = {t}, expected NaN");
+        }
+    }
 }
 
 // --- Shading schemes ------------------------------------------------------------------
@@ -485,6 +511,32 @@ proptest! {
                 prop_assert!(!c.is_nan(), "NaN colour {c:?} for {t:?} at {bary:?}");
             }
         }
+    }
+}
+
+/// Found by the fuzzer (area 4): a light of colour −2e18 (light colours are documented
+/// ≥ 0 but not validated) made the error bounds negative, and `Scheme::cheapest` with a
+/// negative tolerance answered `Flat`, against its docs ("a negative or NaN tolerance:
+/// Phong"). Now the tolerance is checked first.
+#[test]
+fn negative_tolerance_always_chooses_phong_shading() {
+    let lights = [Light::point(Vec3::splat(-2e18), Rgb::splat(-2e18))];
+    let scene = Lighting::new(Rgb::splat(-0.0014), &lights, Viewer::Infinite(Vec3::splat(-0.0014)));
+    let t = Triangle::new(
+        [Vec3::splat(-0.0014), Vec3::new(-0.0014, 3.5e9, -0.0014), Vec3::splat(-0.0014)],
+        [Vec3::new(-0.0014, -0.0014, -1.7e18), Vec3::new(-2e18, -2e18, 2e-38), Vec3::ZERO],
+    );
+    // The case really has negative bounds (else this test would not exercise the guard).
+    let b = Scheme::error_bounds(&scene, &Material::OPENGL_DEFAULT, &t);
+    assert!(b.flat.r < -1.0, "{b:?}");
+    for tol in [-0.0014, -1.0, f32::NEG_INFINITY, f32::NAN] {
+        let s = Scheme::cheapest(&scene, &Material::OPENGL_DEFAULT, &t, tol);
+        assert_eq!(
+            s,
+            Scheme::Phong,
+            "tolerance {tol}: {:?}",
+            Scheme::error_bounds(&scene, &Material::OPENGL_DEFAULT, &t)
+        );
     }
 }
 

@@ -59,10 +59,11 @@ pub(crate) fn blinn_phong_lit(n: Vec3, l: Vec3, v: Vec3, shininess: Real) -> Rea
 }
 
 /// `N·normalize(s)` for `s = L + V` whose squared length under- or overflows, is zero
-/// (`L = −V`: returns 0, so the lobe is `0^n`) or is NaN.
+/// (`L = −V`: returns 0, so the lobe is `0^n`) or is NaN (NaN in `s` or `N`: NaN).
 #[cold]
 fn n_dot_h_scaled(n: Vec3, s: Vec3) -> Real {
-    if s.is_nan() {
+    // A NaN normal must show even where H is undefined (L = −V gives 0 below).
+    if s.is_nan() || n.is_nan() {
         return Real::NAN;
     }
     let m = s.abs().max_element();

@@ -140,8 +140,10 @@ fn lobe_curvature_bound(n: f32, (lo, p_lo): (f32, f32), (hi, p_hi): (f32, f32), 
             math::powf(c, n)
         }
     };
-    let c1 = math::sqrt(((n - 2.0) / n).max(0.0)).clamp(lo, hi);
-    let c4 = math::sqrt(((n - 1.0) / n).max(0.0)).clamp(lo, hi);
+    // max/min, not clamp: `f32::clamp` panics if lo > hi or a bound is NaN, and the
+    // no-panic check (no-panic/) cannot rule that out here. Same value for lo ≤ hi.
+    let c1 = math::sqrt(((n - 2.0) / n).max(0.0)).max(lo).min(hi);
+    let c4 = math::sqrt(((n - 1.0) / n).max(0.0)).max(lo).min(hi);
     let (mut p1, mut p2, mut p3, mut p4) = (0.0_f32, 0.0_f32, 0.0_f32, 0.0_f32);
     for c in [lo, hi, c1, c4] {
         let p = power(c); // c ≥ KINK_COS > 0 here
@@ -341,6 +343,11 @@ impl Scheme {
     /// ```
     #[must_use]
     pub fn cheapest(lighting: &Lighting<'_>, material: &Material, triangle: &Triangle, tolerance: f32) -> Scheme {
+        // Stated, not left to the comparisons below: with (invalid) negative light colours
+        // the bounds can be negative, and `bound <= tolerance < 0` would pick flat.
+        if !(tolerance >= 0.0) {
+            return Scheme::Phong;
+        }
         let b = bounds(lighting, material, triangle, tolerance);
         let within = |e: Rgb| e.r <= tolerance && e.g <= tolerance && e.b <= tolerance;
         if within(b.flat) {

@@ -1,0 +1,224 @@
+//! The scalar shading functions cannot panic: a link-time proof.
+//!
+//! Each function below wraps one public function of `phong` and carries `#[no_panic]`
+//! (dtolnay's `no-panic` crate). The attribute puts a guard on the wrapper whose
+//! destructor — run only while unwinding out of it — calls an undefined symbol. If the
+//! optimiser can prove that no call inside the wrapper can unwind, the guard and the
+//! symbol disappear; otherwise the link fails and names the wrapper. Built in release with
+//! fat LTO (see Cargo.toml), so the proof covers phong's code *and* everything it calls:
+//! glam, the std or libm maths, slice iteration over the lights.
+//!
+//! What it proves: for every input (all f32 bit patterns, any slice of lights), these
+//! functions return; no `panic!`, bounds check, `unwrap` or arithmetic overflow check can
+//! fire. What it does not prove: the values (that is the property tests' job), debug
+//! builds (overflow checks there are on, but the functions use no integer arithmetic that
+//! could overflow), nor functions left out below (see the list in docs/stability.md).
+//!
+//! `main` calls every wrapper on inputs the optimiser cannot see (`black_box`), so none of
+//! them is optimised away before the link.
+
+use glam::Vec3;
+use no_panic::no_panic;
+use phong::power::{Exact, Integer, Kernel, PolyFast, PolyFine, PolyWide, PowerKernel, Precision};
+use phong::reflection;
+use phong::shading::{Flat, Gouraud, PhongShading, Scheme, Triangle};
+use phong::srgb::{self, Srgb8};
+use phong::{Attenuation, Light, LightError, Lighting, Material, MaterialError, Rgb, ShadeParts, Spot, Viewer};
+use std::hint::black_box;
+
+// --- The reflection terms (f32 and the f64 twin) ---------------------------------------
+
+#[no_panic]
+fn ambient(ia: Rgb, ka: Rgb) -> Rgb {
+    reflection::ambient(ia, ka)
+}
+
+#[no_panic]
+fn lambert(n: Vec3, l: Vec3) -> f32 {
+    reflection::lambert(n, l)
+}
+
+#[no_panic]
+fn phong_lobe(n: Vec3, l: Vec3, v: Vec3, s: f32) -> f32 {
+    reflection::phong(n, l, v, s)
+}
+
+#[no_panic]
+fn blinn_phong_lobe(n: Vec3, l: Vec3, v: Vec3, s: f32) -> f32 {
+    reflection::blinn_phong(n, l, v, s)
+}
+
+#[no_panic]
+fn blinn_phong_f64(n: glam::DVec3, l: glam::DVec3, v: glam::DVec3, s: f64) -> f64 {
+    phong::f64::reflection::blinn_phong(n, l, v, s) + phong::f64::reflection::phong(n, l, v, s)
+}
+
+// --- Lights, materials, viewer -----------------------------------------------------------
+
+#[no_panic]
+fn directional(d: Vec3, c: Rgb) -> Light {
+    Light::directional(d, c)
+}
+
+#[no_panic]
+fn point(p: Vec3, c: Rgb) -> Light {
+    Light::point(p, c)
+}
+
+#[no_panic]
+fn with_attenuation(l: Light, kc: f32, kl: f32, kq: f32) -> Result<Light, LightError> {
+    l.with_attenuation(kc, kl, kq)
+}
+
+#[no_panic]
+fn with_spot(l: Light, d: Vec3, cutoff: f32, e: f32) -> Result<Light, LightError> {
+    l.with_spot(d, cutoff, e)
+}
+
+#[no_panic]
+fn incident(l: &Light, p: Vec3) -> (Vec3, f32, f32) {
+    let i = l.incident(p);
+    (i.to_light, i.distance, i.factor)
+}
+
+#[no_panic]
+fn spot_factor(s: &Spot, from: Vec3) -> f32 {
+    s.factor(from)
+}
+
+#[no_panic]
+fn attenuation_factor(a: &Attenuation, d: f32) -> f32 {
+    a.factor(d)
+}
+
+#[no_panic]
+fn material(ka: Rgb, kd: Rgb, ks: Rgb, n: f32, ke: Rgb) -> Result<Material, MaterialError> {
+    Material::new(ka, kd, ks, n)?.with_emission(ke)
+}
+
+#[no_panic]
+fn to_viewer(v: Viewer, p: Vec3) -> Vec3 {
+    v.to_viewer(p)
+}
+
+// --- The sum over lights -------------------------------------------------------------
+
+#[no_panic]
+fn shade(ia: Rgb, lights: &[Light], v: Viewer, m: &Material, p: Vec3, n: Vec3) -> Rgb {
+    Lighting::new(ia, lights, v).shade(m, p, n)
+}
+
+#[no_panic]
+fn shade_parts(ia: Rgb, lights: &[Light], v: Viewer, m: &Material, p: Vec3, n: Vec3) -> ShadeParts {
+    Lighting::new(ia, lights, v).shade_parts(m, p, n)
+}
+
+#[no_panic]
+fn shade_f64(lights: &[phong::f64::Light], m: &phong::f64::Material, n: glam::DVec3) -> phong::f64::Rgb {
+    let s = phong::f64::Lighting::new(phong::f64::Rgb::splat(0.1), lights, phong::f64::Viewer::OPENGL_DEFAULT);
+    s.shade(m, glam::DVec3::ZERO, n)
+}
+
+#[no_panic]
+fn shade_with_kernel(k: &Kernel, lights: &[Light], m: &Material, p: Vec3, n: Vec3) -> Rgb {
+    Lighting::new(Rgb::splat(0.1), lights, Viewer::OPENGL_DEFAULT).shade_with(k, m, p, n)
+}
+
+// --- Colour edges --------------------------------------------------------------------
+
+#[no_panic]
+fn srgb_all(x: f32, code: u8, c: Rgb) -> (f32, f32, u8, f32, Srgb8, Rgb) {
+    let p = Srgb8::from_linear(c);
+    (srgb::encode(x), srgb::decode(x), srgb::encode_u8(x), srgb::decode_u8(code), p, p.to_linear())
+}
+
+// --- Power kernels -------------------------------------------------------------------
+
+#[no_panic]
+fn kernels(n: f32, x: f32) -> f32 {
+    let mut s = Exact::new(n).pow(x) + PolyWide::new(n).pow(x) + PolyFine::new(n).pow(x) + PolyFast::new(n).pow(x);
+    if let Some(k) = Integer::new(n) {
+        s += k.pow(x);
+    }
+    s
+}
+
+#[no_panic]
+fn chosen_kernel(p: Precision, n: f32, x: f32) -> f32 {
+    p.kernel(n).pow(x)
+}
+
+// --- Shading schemes -----------------------------------------------------------------
+
+#[no_panic]
+fn schemes(lights: &[Light], m: &Material, t: &Triangle, w: Vec3, vertex: usize) -> Rgb {
+    let s = Lighting::new(Rgb::splat(0.1), lights, Viewer::OPENGL_DEFAULT);
+    Flat::new(&s, m, t).at(w)
+        + Flat::provoking(&s, m, t, vertex).at(w)
+        + Gouraud::new(&s, m, t).at(w)
+        + PhongShading::new(&s, m, t).at(w)
+        + t.normal_at(w).into()
+}
+
+#[no_panic]
+fn cheapest(lights: &[Light], m: &Material, t: &Triangle, tol: f32) -> Scheme {
+    let s = Lighting::new(Rgb::splat(0.1), lights, Viewer::OPENGL_DEFAULT);
+    Scheme::cheapest(&s, m, t, tol)
+}
+
+#[no_panic]
+fn prepared(scheme: Scheme, lights: &[Light], m: &Material, t: &Triangle, w: Vec3) -> Rgb {
+    let s = Lighting::new(Rgb::splat(0.1), lights, Viewer::OPENGL_DEFAULT);
+    scheme.prepare(&s, m, t).at(w)
+}
+
+/// The control: indexing a slice with an unchecked index can panic, so with
+/// `--features must-fail` the link must fail (`.ci/no-panic-check` checks that it does).
+#[cfg(feature = "must-fail")]
+#[no_panic]
+fn can_panic(xs: &[f32], i: usize) -> f32 {
+    xs[i]
+}
+
+fn main() {
+    let v = |x: f32, y: f32, z: f32| black_box(Vec3::new(x, y, z));
+    let (n, l, e) = (v(0.0, 0.0, 1.0), v(0.0, 0.6, 0.8), v(0.0, -0.6, 0.8));
+    let s = black_box(32.0);
+    let c = black_box(Rgb::splat(0.5));
+    let mut acc = ambient(c, c).r + lambert(n, l) + phong_lobe(n, l, e, s) + blinn_phong_lobe(n, l, e, s);
+    acc += blinn_phong_f64(n.as_dvec3(), l.as_dvec3(), e.as_dvec3(), f64::from(s)) as f32;
+
+    let base = point(v(1.0, 2.0, 3.0), c);
+    let lit = with_attenuation(base, 1.0, 0.1, black_box(0.01)).unwrap_or(base);
+    let lit = with_spot(lit, v(-1.0, -2.0, -3.0), black_box(0.7), 2.0).unwrap_or(lit);
+    let lights = black_box([directional(l, c), lit, base]);
+    let (to, d, f) = incident(&lights[1], n);
+    acc += to.x + d + f + attenuation_factor(&lights[1].attenuation(), black_box(2.0));
+    if let Some(sp) = lights[1].spot() {
+        acc += spot_factor(&sp, -to);
+    }
+    let m = material(c, c, c, s, black_box(Rgb::BLACK)).unwrap_or(Material::OPENGL_DEFAULT);
+    let viewer = black_box(Viewer::Local(v(0.0, 0.0, 5.0)));
+    acc += to_viewer(viewer, n).z;
+    acc += shade(c, &lights, viewer, &m, n, n).g + shade_parts(c, &lights, viewer, &m, n, n).total().b;
+    let lights64: Vec<phong::f64::Light> = lights.iter().map(|x| (*x).into()).collect();
+    acc += shade_f64(&lights64, &m.into(), n.as_dvec3()).r as f32;
+    let k = black_box(Precision::Srgb8.kernel(s));
+    acc += shade_with_kernel(&k, &lights, &m, n, n).r;
+
+    let (a, b, code, dd, p8, back) = srgb_all(black_box(0.25), black_box(128), c);
+    acc += a + b + f32::from(code) + dd + f32::from(p8.g) + back.r;
+    acc += kernels(s, black_box(0.9)) + chosen_kernel(black_box(Precision::F16), s, black_box(0.9));
+
+    let t = black_box(Triangle::new([v(0.0, 0.0, 0.0), v(1.0, 0.0, 0.0), v(0.0, 1.0, 0.0)], [n, l, e]));
+    let w = v(0.2, 0.3, 0.5);
+    let sc = schemes(&lights, &m, &t, w, black_box(7));
+    let chosen = cheapest(&lights, &m, &t, black_box(1.0 / 255.0));
+    acc += sc.r + prepared(chosen, &lights, &m, &t, w).g;
+
+    #[cfg(feature = "must-fail")]
+    {
+        acc += can_panic(&[1.0, 2.0], black_box(5));
+    }
+    println!("no-panic check: every wrapper linked and ran (checksum {acc})");
+}
