@@ -432,9 +432,12 @@ fn section6() {
 fn section7() {
     println!("## 7. Interpolated normals that shrink or cancel; unnormalised inputs\n");
     println!("Two unit vertex normals at angle π − 2γ, weights ½/½: the interpolated m has ‖m‖ = sin γ.");
-    println!("Direction error (rad) of the f32 `Triangle::normal_at` against the f64 normalisation of the");
-    println!("same f32 normals, over 500 random orientations; and the prepared form `PhongShading::normal_at`");
-    println!("(which re-normalises the vertex normals first) against `Triangle::normal_at`.\n");
+    println!("Angles in rad, 500 random orientations per row. Evaluation error: f32 `Triangle::normal_at`");
+    println!("against the f64 normalisation of the same f32 normals. Input sensitivity: that f64 direction");
+    println!("against the one from the exact (unrounded) vertex normals — the rounding of the inputs");
+    println!("amplified by 1/‖m‖. Last two: the prepared `PhongShading::normal_at` (vertex normals");
+    println!("re-normalised first: an ulp each, amplified the same way) against `Triangle::normal_at`, and");
+    println!("what the crate returns.\n");
     header(&["‖m‖", "evaluation error", "input sensitivity", "× ‖m‖ / ε", "PhongShading vs Triangle", "crate returns"]);
     let mut rng = Lcg(8);
     let scene = Lighting::new(Rgb::BLACK, &[], Viewer::OPENGL_DEFAULT);

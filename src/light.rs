@@ -210,7 +210,8 @@ impl Light {
     /// A light at infinity, in direction `to_light` (from the surface toward the light;
     /// any length, normalised here), of linear colour `color`.
     ///
-    /// A zero (or NaN) `to_light` gives a light that contributes nothing (NaN: NaN).
+    /// A zero `to_light` gives a light that contributes nothing; a NaN one, or one with an
+    /// infinite component (no single direction), gives NaN.
     ///
     /// ```
     /// use phong::{Light, Rgb, Source};

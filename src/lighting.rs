@@ -127,7 +127,8 @@ impl<'a> Lighting<'a> {
     /// Output: unclamped (HDR) linear RGB, ≥ 0 for valid lights; call
     /// [`Rgb::saturate`] for OpenGL's clamp, then encode to sRGB for display. No
     /// highlight where `V` is undefined (see [`Viewer`]) or where `ks = 0` (the lobe is
-    /// then not evaluated at all). A NaN normal or position gives NaN.
+    /// then not evaluated at all). A NaN normal gives NaN wherever a light reaches the
+    /// point; a NaN position gives NaN where it is read (point lights, a local viewer).
     ///
     /// ```
     /// use phong::{Light, Lighting, Material, Rgb, Viewer};

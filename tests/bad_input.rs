@@ -683,6 +683,5 @@ proptest! {
 fn error_types_implement_error() {
     fn is_error<E: core::error::Error + Send + Sync + 'static>() {}
     is_error::<ParameterError>();
-    #[cfg(feature = "std")]
-    is_error::<BatchError>();
+    is_error::<BatchError>(); // in every feature set (it was `std`-only, failing libm doctests)
 }

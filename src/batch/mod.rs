@@ -137,8 +137,9 @@ impl core::fmt::Display for BatchError {
     }
 }
 
-#[cfg(feature = "std")]
-impl std::error::Error for BatchError {}
+// `core::error::Error`, not only with `std`: the doctests above (and `no_std` callers) use
+// `?` into `Box<dyn Error>` in every feature set.
+impl core::error::Error for BatchError {}
 
 /// Shades every sample with the power computed by `kernel` (built for the material's
 /// exponent: its exponent replaces `material.shininess()`).
