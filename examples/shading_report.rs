@@ -346,6 +346,17 @@ fn main() {
                 for t in &mesh {
                     let chosen = Scheme::cheapest(&lighting, &m, t, TOLERANCE);
                     let (ef, eg) = oracle(&lighting, &m, t);
+                    if std::env::var("SHOW_THRIFT").is_ok_and(|v| v == format!("{level} {n}"))
+                        && chosen > oracle_cheapest(ef, eg)
+                    {
+                        let b = Scheme::error_bounds(&lighting, &m, t);
+                        println!(
+                            "thrift: {name} chose {chosen:?}, flat {ef:.5} (bound {:.5}), gouraud {eg:.5} (bound {:.5}), normals {:?}",
+                            b.flat.max_channel(),
+                            b.gouraud.max_channel(),
+                            t.normals
+                        );
+                    }
                     tally.add(chosen, ef, eg, || format!("{t:?} n {n} {name}"));
                     sphere_total.add(chosen, ef, eg, || format!("{t:?} n {n} {name}"));
                 }

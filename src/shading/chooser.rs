@@ -54,6 +54,15 @@ const MIN_DISTANCE_IN_RADII: f32 = 2.0;
 /// curvature (at the 90° cutoff of the clamp): only the range of the lobe bounds the error.
 const KINK_COS: f32 = 1e-3;
 
+/// Upper bound on `asin(x)` for `x` in [0, 1/√2]: `x + x³/4`.
+///
+/// `asin x = x + x³/6 + 3x⁵/40 + …`; the series tail beyond `x³/6` is below `x³/12` up
+/// to `x = 1/√2` (there `asin x = 0.7854 < 0.7955`).
+#[inline(always)]
+fn asin_upper(x: f32) -> f32 {
+    x * (1.0 + 0.25 * x * x)
+}
+
 /// A cone half-angle `α` ∈ [0, π], kept as `(cos α, sin α)`: sums of angles by the
 /// addition formulas, so the chooser needs no trigonometric call at all.
 #[derive(Clone, Copy, Debug)]
@@ -127,7 +136,17 @@ fn cos_range(a: Vec3, b: Vec3, cone: Cone) -> (f32, f32) {
 /// for `F(c) = c^n` on `c ∈ [lo, hi] ⊂ (0, 1]` (`n ≥ 2`, or `lo ≥ KINK_COS`). Each sup is
 /// taken over the end points and the interior maxima of the four (unimodal or monotone)
 /// factors.
-fn lobe_curvature_bound(n: f32, (lo, p_lo): (f32, f32), (hi, p_hi): (f32, f32), x: Spread, y: Spread) -> f32 {
+///
+/// `first_order`: the coefficient of `sup|F'|·√(1−c²)` from the mismatch between the
+/// normalised linear mean of the vertex normals and their spherical mean (not halved).
+fn lobe_curvature_bound(
+    n: f32,
+    (lo, p_lo): (f32, f32),
+    (hi, p_hi): (f32, f32),
+    x: Spread,
+    y: Spread,
+    first_order: f32,
+) -> f32 {
     // Interior maxima: n|n−1|c^(n−2)(1−c²) peaks at c² = (n−2)/n, n·c^(n−1)·√(1−c²) at
     // c² = (n−1)/n. Clamped into [lo, hi] they often land on an end point, whose power
     // is known.
@@ -159,7 +178,7 @@ fn lobe_curvature_bound(n: f32, (lo, p_lo): (f32, f32), (hi, p_hi): (f32, f32), 
     // For n < 1 they have the same sign and add.
     let curvature =
         if n >= 1.0 { p1.max(p2) * sum * sum } else { p1 * sum * sum + p2 * (x.speed * x.speed + y.speed * y.speed) };
-    0.5 * (curvature + p3 * 2.0 * x.speed * y.speed + p4 * (x.accel + y.accel))
+    0.5 * (curvature + p3 * 2.0 * x.speed * y.speed + p4 * (x.accel + y.accel)) + p4 * first_order
 }
 
 /// Rounding allowance: the f32 cosines `N·L`, `N·H`, `R·V` that Phong shading and the
@@ -181,7 +200,14 @@ struct LobeBounds {
     rounding: f32,
 }
 
-fn lobe_bounds(n: f32, c_lo: f32, c_hi: f32, x: Spread, y: Spread, gate_crosses: bool) -> LobeBounds {
+fn lobe_bounds(
+    n: f32,
+    c_lo: f32,
+    c_hi: f32,
+    (x, y): (Spread, Spread),
+    first_order: f32,
+    gate_crosses: bool,
+) -> LobeBounds {
     let s_hi = math::powf(c_hi.max(0.0), n);
     let s_lo = math::powf(c_lo.max(0.0), n);
     // sup F' = n·c^(n−1): at c_hi for n ≥ 1, toward c_lo for n < 1.
@@ -199,7 +225,7 @@ fn lobe_bounds(n: f32, c_lo: f32, c_hi: f32, x: Spread, y: Spread, gate_crosses:
         // For n ≥ 2 the curvature terms are continuous down to c = 0: evaluating them
         // from KINK_COS on changes them by a negligible amount.
         let lo = if c_lo >= KINK_COS { (c_lo, s_lo) } else { (KINK_COS, math::powf(KINK_COS, n)) };
-        lobe_curvature_bound(n, lo, (c_hi, s_hi), x, y).min(width)
+        lobe_curvature_bound(n, lo, (c_hi, s_hi), x, y, first_order).min(width)
     };
     LobeBounds { lo: s_lo, hi: s_hi, error, rounding }
 }
@@ -395,15 +421,18 @@ fn bounds(lighting: &Lighting<'_>, material: &Material, triangle: &Triangle, sto
     // tiny angles (1 − cos θ would round to 0 below θ ≈ 3e-4).
     let h = 0.5 * normals.iter().map(|n| (*n - axis).length()).fold(0.0, f32::max);
     let cone = Cone::from_half_chord(h.min(1.0));
-    let (cos_n, sin_n) = (cone.cos, cone.sin);
-    if !(cos_n >= MIN_CONE_COS) {
+    if !(cone.cos >= MIN_CONE_COS) {
         return ErrorBounds::UNBOUNDED;
     }
-    // The interpolated normal m(w) = Σ wᵢnᵢ has ‖m‖ ≥ cos θ, and Σ wᵢ‖nᵢ − m‖² =
-    // 1 − ‖m‖² ≤ sin²θ: speed bound tan θ. Tangential acceleration 2|u·m̂||u⊥|/‖m‖² with
-    // |u·m̂| ≤ 1 − cos θ·cos 2θ.
-    let a_max = 1.0 - (1.0 - 2.0 * sin_n * sin_n) * cos_n;
-    let normal = Spread { cone, speed: sin_n / cos_n, accel: 2.0 * a_max * sin_n / (cos_n * cos_n) };
+    // Along the great-circle arcs from N(w) to the vertex normals, at constant speed φᵢ =
+    // ∠(N, nᵢ) ≤ 2θ: Σ wᵢ·4sin²(φᵢ/2) = 2(1 − ‖m‖) ≤ 4 sin²(θ/2) = 4h², and
+    // φ/(2 sin(φ/2)) ≤ θ/sin θ, so √(Σ wᵢφᵢ²) ≤ Φ_N = (θ/sin θ)·2h. No tangential
+    // acceleration on those arcs; instead the first-order terms leave
+    // ∂g/∂N · Σ wᵢ log_N(nᵢ), of length ≤ Σ wᵢ(φᵢ − sin φᵢ) ≤ (2θ/6)·Φ_N².
+    let theta = 2.0 * asin_upper(h); // h ≤ 0.62 here
+    let speed_n = if cone.sin > 0.0 { theta / cone.sin * 2.0 * h } else { 0.0 };
+    let normal = Spread { cone, speed: speed_n, accel: 0.0 };
+    let mismatch = theta * speed_n * speed_n / 3.0;
 
     let centre = triangle.centroid();
     let r = triangle.positions.iter().map(|p| (*p - centre).length()).fold(0.0, f32::max);
@@ -444,15 +473,13 @@ fn bounds(lighting: &Lighting<'_>, material: &Material, triangle: &Triangle, sto
         // max(c, 0): at most min(c_hi, −c_lo) more.
         let c_abs = c_lo.abs().max(c_hi.abs());
         let e_c = 0.5
-            * (c_abs * (normal.speed * normal.speed + l.speed * l.speed)
-                + 2.0 * normal.speed * l.speed
-                + normal.accel
-                + l.accel);
+            * (c_abs * (normal.speed * normal.speed + l.speed * l.speed) + 2.0 * normal.speed * l.speed + l.accel)
+            + mismatch;
         let kink = if crosses { c_hi.min(-c_lo) } else { 0.0 };
         let e_d = (e_c + kink).min(d_hi - d_lo);
 
         let lobe = if specular_on {
-            match specular(material, axis, normal, ls.to_light, l, to_viewer, viewer, crosses) {
+            match specular(material, axis, (normal, mismatch), ls.to_light, l, to_viewer, viewer, crosses) {
                 Some(s) => s,
                 None => return ErrorBounds::UNBOUNDED,
             }
@@ -499,7 +526,7 @@ fn bounds(lighting: &Lighting<'_>, material: &Material, triangle: &Triangle, sto
 fn specular(
     material: &Material,
     axis: Vec3,
-    normal: Spread,
+    (normal, mismatch): (Spread, f32),
     to_light: Vec3,
     light: Spread,
     to_viewer: Vec3,
@@ -523,7 +550,7 @@ fn specular(
                     return Some(LobeBounds { lo: 0.0, hi: 1.0, error: 1.0, rounding: 0.0 });
                 }
                 let (c_lo, c_hi) = cos_range(axis, s / len, normal.cone);
-                return Some(lobe_bounds(n, c_lo, c_hi, normal, Spread::NONE, gate_crosses));
+                return Some(lobe_bounds(n, c_lo, c_hi, (normal, Spread::NONE), mismatch, gate_crosses));
             }
             let x = moving / len;
             let sigma = len - moving;
@@ -539,19 +566,26 @@ fn specular(
                     + 2.0 * speed * speed,
             };
             let (c_lo, c_hi) = cos_range(axis, s / len, normal.cone.plus(half.cone));
-            Some(lobe_bounds(n, c_lo, c_hi, normal, half, gate_crosses))
+            Some(lobe_bounds(n, c_lo, c_hi, (normal, half), mismatch, gate_crosses))
         }
         Lobe::Phong => {
             // c = R·V with R = 2(N·L)N − L: turning N by φ turns R by 2φ, turning L by φ
-            // turns R by φ.
+            // turns R by φ. R's path is not a great circle even when N's is, so its
+            // tangential acceleration is bounded by all of
+            // R'' = 2(N·L)''N + 4(N·L)'N' + 2(N·L)N'' − L'':
+            // ‖R''‖ ≤ 4‖N''‖ + 3‖L''‖ + 4ω_N² + 8ω_Nω_L, with ‖X''‖ ≤ ω_X² + α_X.
             let r = axis * (2.0 * axis.dot(to_light)) - to_light;
             let mirror = Spread {
                 cone: normal.cone.plus(normal.cone).plus(light.cone),
                 speed: 2.0 * normal.speed + light.speed,
-                accel: 2.0 * normal.accel + light.accel + 4.0 * normal.speed * light.speed,
+                accel: 8.0 * normal.speed * normal.speed
+                    + 4.0 * normal.accel
+                    + 3.0 * (light.speed * light.speed + light.accel)
+                    + 8.0 * normal.speed * light.speed,
             };
             let (c_lo, c_hi) = cos_range(r, to_viewer, mirror.cone.plus(viewer.cone));
-            Some(lobe_bounds(n, c_lo, c_hi, mirror, viewer, gate_crosses))
+            // R turns twice as fast as N: twice the mean mismatch.
+            Some(lobe_bounds(n, c_lo, c_hi, (mirror, viewer), 2.0 * mismatch, gate_crosses))
         }
     }
 }
@@ -584,6 +618,14 @@ mod tests {
     }
 
     #[test]
+    fn asin_upper_bounds_asin() {
+        for i in 0..=100 {
+            let x = i as f32 / 100.0 * core::f32::consts::FRAC_1_SQRT_2;
+            assert!(asin_upper(x) >= (x as f64).asin() as f32, "x = {x}");
+        }
+    }
+
+    #[test]
     fn cones_add_and_cap_at_pi() {
         // 2·asin(0.5) = 60°; + 60° = 120°; + 90° = 210° → capped at 180°.
         let c60 = Cone::from_half_chord(0.5);
@@ -604,7 +646,7 @@ mod tests {
         let phi = 0.01;
         let x = Spread { cone: Cone::from_sin(phi), speed: phi, accel: 0.0 };
         let lo = (0.99, math::powf(0.99_f32, 100.0));
-        let e = lobe_curvature_bound(100.0, lo, (1.0, 1.0), x, Spread::NONE);
+        let e = lobe_curvature_bound(100.0, lo, (1.0, 1.0), x, Spread::NONE, 0.0);
         let expect = 0.5 * 100.0 * phi * phi;
         assert!((e - expect).abs() <= 1e-6 * expect, "{e} vs {expect}");
     }
