@@ -84,3 +84,8 @@ pub mod shading;
 pub mod srgb;
 
 pub use single::*;
+
+/// The README's Rust examples, compiled and run as doctests so they stay true.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+struct ReadmeDoctests;
