@@ -10,7 +10,8 @@
 //!   the three schemes on a 16-subdivision barycentric grid (153 samples);
 //! - `triangle/{flat,gouraud,phong}/N`: prepare the scheme and shade `N` samples
 //!   (`N` = 1, 16, 64: a triangle of that many pixels);
-//! - `triangle/cheapest_then_prepared/N`: the chooser, then the chosen scheme.
+//! - `triangle/cheapest_then_prepared/N`: the chooser, then the chosen scheme;
+//! - `triangle_away_from_highlight/...`: the same on a face where Gouraud suffices.
 
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use glam::Vec3;
@@ -21,9 +22,11 @@ use std::time::Duration;
 
 const TOL: f32 = 0.5 / 255.0;
 
-/// A triangle from a 5120-face sphere (spread ≈ 2°), in front of the light, no highlight.
-fn triangle() -> Triangle {
-    let axis = Vec3::new(0.3, 0.2, 0.93).normalize();
+/// A face of a 5120-face sphere (spread ≈ 2°) around `axis`: with the sun of the bench,
+/// (0.3, 0.2, 0.93) is near the highlight (the chooser picks Phong), (−0.6, 0.78, 0.1)
+/// is lit but far from it (the chooser picks Gouraud).
+fn triangle(axis: Vec3) -> Triangle {
+    let axis = axis.normalize();
     let (t1, t2) = axis.any_orthonormal_pair();
     let th = 0.035_f32;
     let mut n = [Vec3::ZERO; 3];
@@ -69,7 +72,8 @@ fn naive_choice(s: &Lighting<'_>, m: &Material, t: &Triangle) -> Scheme {
 
 fn bench(c: &mut Criterion) {
     let m = Material::new(Rgb::splat(0.2), Rgb::new(0.7, 0.3, 0.2), Rgb::splat(0.5), 50.0).unwrap();
-    let t = triangle();
+    let t = triangle(Vec3::new(0.3, 0.2, 0.93));
+    let away = triangle(Vec3::new(-0.6, 0.78, 0.1));
     let sun = [Light::directional(Vec3::new(1.0, 1.0, 2.0), Rgb::WHITE)];
     let simple = Lighting::new(Rgb::splat(0.1), &sun, Viewer::Infinite(Vec3::Z));
     let lamps = [
@@ -89,6 +93,25 @@ fn bench(c: &mut Criterion) {
         });
         g.bench_with_input(BenchmarkId::new("naive_dense_sampling", name), s, |b, s| {
             b.iter(|| naive_choice(black_box(s), black_box(&m), black_box(&t)))
+        });
+    }
+    g.finish();
+
+    let mut g = c.benchmark_group("triangle_away_from_highlight");
+    for count in [16usize, 64] {
+        let w = samples(count);
+        let id = format!("sun, {count} px");
+        g.bench_with_input(BenchmarkId::new("phong", &id), &w, |b, w| {
+            b.iter(|| {
+                let p = PhongShading::new(black_box(&simple), &m, black_box(&away));
+                w.iter().fold(0.0, |acc, &x| acc + p.at(x).r)
+            })
+        });
+        g.bench_with_input(BenchmarkId::new("cheapest_then_prepared", &id), &w, |b, w| {
+            b.iter(|| {
+                let p = Scheme::cheapest(black_box(&simple), &m, black_box(&away), TOL).prepare(&simple, &m, &away);
+                w.iter().fold(0.0, |acc, &x| acc + p.at(x).r)
+            })
         });
     }
     g.finish();
