@@ -29,6 +29,8 @@
 #[path = "real64.rs"]
 mod real;
 
+#[path = "brdf/mod.rs"]
+pub mod brdf;
 #[path = "direction.rs"]
 mod direction;
 #[path = "error.rs"]

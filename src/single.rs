@@ -5,6 +5,8 @@
 #[path = "real.rs"]
 mod real;
 
+#[path = "brdf/mod.rs"]
+pub mod brdf;
 #[path = "direction.rs"]
 mod direction;
 #[path = "error.rs"]
