@@ -1,0 +1,188 @@
+//! The pdfs of the BRDF samplers: they integrate to the probability that the sampler
+//! returns a direction (1 where the whole lobe is above the horizon), they agree with
+//! the samplers, they are > 0 wherever the BRDF is, and the samplers' directions are unit
+//! vectors above the surface.
+//!
+//! The quadratures run on the f64 twin (`phong::f64::brdf`, the same source), so their
+//! error is the quadrature's, not f32 rounding.
+
+mod brdf_common;
+
+use brdf_common::*;
+use glam::{DVec3, Vec3};
+use phong::brdf::{self as b32, BlinnPhongNorm};
+use phong::f64::brdf as b64;
+use proptest::prelude::*;
+
+/// The viewer at polar angle `theta` in the xz plane, for N = +Z.
+fn viewer(theta: f64) -> DVec3 {
+    DVec3::new(theta.sin(), 0.0, theta.cos())
+}
+
+/// Quadrature tolerance: the midpoint rule at `resolution(n)` (≥ 12 cells per lobe
+/// width, h ≤ π/192) has error O(h²·|g''|); measured on these cases (n = 0 … 1000,
+/// θ_V = 0 … 80°) it is below 3e-5 (the tests print the worst). 1e-4 leaves a margin of
+/// 3 and still catches any constant that is off by 0.01 %; a wrong `n+1` (vs `n+2`) is off by
+/// 1/(n+2) ≥ 0.1 % for every n ≤ 1000.
+const QUAD_TOL: f64 = 1e-4;
+
+// n = 1000 needs 620 × 1240 nodes: one viewer only, to keep the debug run short.
+const SWEEP: [f64; 7] = [0.0, 0.5, 1.0, 4.0, 20.0, 100.0, 1000.0];
+const VIEWS_DEG: [f64; 4] = [0.0, 30.0, 60.0, 80.0];
+
+fn views(n: f64) -> &'static [f64] {
+    if n > 100.0 { &[60.0] } else { &VIEWS_DEG }
+}
+
+#[test]
+fn cosine_pdf_integrates_to_one() {
+    let total = hemisphere_integral(96, |l| b64::cosine_pdf(DVec3::Z, l));
+    assert!((total - 1.0).abs() < QUAD_TOL, "∫ cos θ/π dω = {total}, expected 1");
+}
+
+#[test]
+fn modified_phong_pdf_integrates_to_its_acceptance_probability() {
+    let mut worst: f64 = 0.0;
+    for n in SWEEP {
+        for &deg in views(n) {
+            let v = viewer(deg.to_radians());
+            let total = hemisphere_integral(resolution(n), |l| b64::modified_phong_pdf(DVec3::Z, l, v, n));
+            // The lobe axis R_V is tilted from N by θ_V; at n = 0 the sampler is uniform
+            // on the hemisphere: everything is accepted.
+            let beta = if n > 0.0 { deg.to_radians() } else { 0.0 };
+            let expected = accept_probability_phong(beta, n);
+            worst = worst.max((total - expected).abs());
+            assert!(
+                (total - expected).abs() < QUAD_TOL,
+                "n = {n}, θ_V = {deg}°: ∫ pdf dω = {total}, P(accept) = {expected}"
+            );
+            if deg == 0.0 {
+                assert!((total - 1.0).abs() < QUAD_TOL, "n = {n}, V = N: ∫ pdf dω = {total}, expected 1");
+            }
+        }
+    }
+    println!("modified Phong: max |∫ pdf − P(accept)| = {worst:.3e}");
+}
+
+#[test]
+fn blinn_phong_pdf_integrates_to_its_acceptance_probability() {
+    let mut worst: f64 = 0.0;
+    for n in SWEEP {
+        for &deg in views(n) {
+            let v = viewer(deg.to_radians());
+            let total = hemisphere_integral(resolution(n), |l| b64::blinn_phong_pdf(DVec3::Z, l, v, n));
+            let expected = accept_probability_blinn(deg.to_radians(), n);
+            worst = worst.max((total - expected).abs());
+            assert!(
+                (total - expected).abs() < QUAD_TOL,
+                "n = {n}, θ_V = {deg}°: ∫ pdf dω = {total}, P(accept) = {expected}"
+            );
+            if deg == 0.0 {
+                // Closed form at V = N: half vectors beyond 45° are rejected,
+                // P = 1 − cos(45°)^(n+1) = 1 − 2^(−(n+1)/2).
+                let closed = 1.0 - 2f64.powf(-(n + 1.0) / 2.0);
+                assert!((total - closed).abs() < QUAD_TOL, "n = {n}, V = N: ∫ pdf dω = {total}, expected {closed}");
+            }
+        }
+    }
+    println!("Blinn-Phong: max |∫ pdf − P(accept)| = {worst:.3e}");
+}
+
+/// Monte Carlo check of the acceptance probabilities themselves against the f32 samplers:
+/// the fraction of `Some` over 20 000 draws is within 4.5 standard errors
+/// (`√(p(1−p)/N)`, plus 1e-3 for the continuity of tiny p) of the quadrature's value.
+#[test]
+fn samplers_accept_as_often_as_their_pdf_mass() {
+    let mut rng = rng(7);
+    const N: usize = 20_000;
+    for n in [1.0_f32, 20.0] {
+        for deg in [30.0_f64, 80.0] {
+            let v = viewer(deg.to_radians()).as_vec3();
+            let mut hits = [0usize; 2];
+            for _ in 0..N {
+                hits[0] += usize::from(b32::sample_modified_phong(Vec3::Z, v, n, uniforms(&mut rng)).is_some());
+                hits[1] += usize::from(b32::sample_blinn_phong(Vec3::Z, v, n, uniforms(&mut rng)).is_some());
+            }
+            let expected = [
+                accept_probability_phong(deg.to_radians(), n.into()),
+                accept_probability_blinn(deg.to_radians(), n.into()),
+            ];
+            for (name, h, p) in [("modified Phong", hits[0], expected[0]), ("Blinn-Phong", hits[1], expected[1])] {
+                let frac = h as f64 / N as f64;
+                let tol = 4.5 * (p * (1.0 - p) / N as f64).sqrt() + 1e-3;
+                assert!((frac - p).abs() < tol, "{name}, n = {n}, θ_V = {deg}°: P(Some) = {frac}, expected {p} ± {tol}");
+            }
+        }
+    }
+}
+
+fn unit_dir() -> impl Strategy<Value = Vec3> {
+    (0.0f64..1.0, 0.0f64..1.0).prop_map(|(a, b)| sphere_dir([a, b]).as_vec3())
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 512, rng_seed: proptest::test_runner::RngSeed::Fixed(0x6272_6466), failure_persistence: None, ..ProptestConfig::default() })]
+
+    /// Every sample: unit length (to 8 ulps), strictly above the surface, and carrying
+    /// exactly the pdf that the matching pdf function returns for it.
+    #[test]
+    fn samples_are_unit_above_and_carry_their_pdf(
+        nrm in unit_dir(), v in unit_dir(), n in prop_oneof![Just(0.0f32), 0.0f32..2000.0],
+        u0 in 0.0f32..1.0, u1 in 0.0f32..1.0,
+    ) {
+        let v = if nrm.dot(v) < 0.0 { -v } else { v };
+        let tol = 8.0 * f32::EPSILON;
+        if let Some(s) = b32::sample_cosine(nrm, [u0, u1]) {
+            prop_assert!((s.direction.length() - 1.0).abs() < tol, "cosine: {s:?}");
+            prop_assert!(nrm.dot(s.direction) > 0.0 && s.pdf > 0.0);
+            prop_assert_eq!(s.pdf, b32::cosine_pdf(nrm, s.direction));
+        } else {
+            prop_assert!(false, "the cosine sampler always returns a direction for a unit normal");
+        }
+        if let Some(s) = b32::sample_modified_phong(nrm, v, n, [u0, u1]) {
+            prop_assert!((s.direction.length() - 1.0).abs() < tol, "modified Phong: {s:?}");
+            prop_assert!(nrm.dot(s.direction) > 0.0 && s.pdf > 0.0);
+            prop_assert_eq!(s.pdf, b32::modified_phong_pdf(nrm, s.direction, v, n));
+        }
+        if let Some(s) = b32::sample_blinn_phong(nrm, v, n, [u0, u1]) {
+            prop_assert!((s.direction.length() - 1.0).abs() < tol, "Blinn-Phong: {s:?}");
+            prop_assert!(nrm.dot(s.direction) > 0.0 && s.pdf > 0.0);
+            prop_assert_eq!(s.pdf, b32::blinn_phong_pdf(nrm, s.direction, v, n));
+        }
+    }
+
+    /// No unsampleable energy: wherever a lobe's f_r > 0, its sampler's pdf > 0, and the
+    /// pdfs are 0 where either direction is at or below the surface.
+    #[test]
+    fn pdf_is_positive_wherever_the_brdf_is(
+        nrm in unit_dir(), l in unit_dir(), v in unit_dir(), n in prop_oneof![Just(0.0f32), 0.0f32..2000.0],
+    ) {
+        let fl = b32::lambert(nrm, l, v);
+        let fp = b32::modified_phong(nrm, l, v, n);
+        let fb = b32::blinn_phong(nrm, l, v, n, BlinnPhongNorm::Exact);
+        let (pl, pp, pb) = (b32::cosine_pdf(nrm, l), b32::modified_phong_pdf(nrm, l, v, n), b32::blinn_phong_pdf(nrm, l, v, n));
+        prop_assert!(fl == 0.0 || pl > 0.0, "Lambert f = {fl}, pdf = {pl}");
+        prop_assert!(fp == 0.0 || pp > 0.0, "modified Phong f = {fp}, pdf = {pp}");
+        prop_assert!(fb == 0.0 || pb > 0.0, "Blinn-Phong f = {fb}, pdf = {pb}");
+        if nrm.dot(l) <= 0.0 || nrm.dot(v) <= 0.0 {
+            prop_assert_eq!((fl, fp, fb, pp, pb), (0.0, 0.0, 0.0, 0.0, 0.0));
+        }
+    }
+}
+
+/// The same property on the sharpest configurations, where the powers underflow: the
+/// BRDF and its pdf read the same cosine through the same power, so they reach 0 together.
+#[test]
+fn pdf_and_brdf_underflow_together() {
+    let v = Vec3::new(0.6, 0.0, 0.8);
+    for n in [1e3_f32, 1e5, 1e7, 3e38] {
+        for k in 0..2000 {
+            let t = k as f32 / 2000.0 * 1.5;
+            let l = Vec3::new(-t.sin(), 0.0, t.cos());
+            let (fp, pp) = (b32::modified_phong(Vec3::Z, l, v, n), b32::modified_phong_pdf(Vec3::Z, l, v, n));
+            let (fb, pb) = (b32::blinn_phong(Vec3::Z, l, v, n, BlinnPhongNorm::Exact), b32::blinn_phong_pdf(Vec3::Z, l, v, n));
+            assert!(fp == 0.0 || pp > 0.0, "n = {n}, L = {l}: modified Phong f = {fp}, pdf = {pp}");
+            assert!(fb == 0.0 || pb > 0.0, "n = {n}, L = {l}: Blinn-Phong f = {fb}, pdf = {pb}");
+        }
+    }
+}
