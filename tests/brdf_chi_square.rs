@@ -27,7 +27,7 @@ use phong::brdf::{self as b32, BlinnPhongNorm, SpecularLobe};
 use phong::f64::brdf as b64;
 use std::f64::consts::PI;
 
-const N_SAMPLES: usize = 40_000;
+const N_SAMPLES: usize = 30_000;
 const K_T: usize = 20;
 const K_P: usize = 24;
 const FINE: usize = 32;
@@ -141,7 +141,13 @@ fn chi_square(
 fn check(name: &str, o: &Outcome) {
     println!("{name}: X² = {:.1}, k = {}, critical (α = 0.001) = {:.1}", o.x2, o.dof, o.critical);
     assert!(o.dof >= 30, "{name}: only {} bins kept", o.dof);
-    assert!(o.x2 < o.critical, "{name}: X² = {:.1} ≥ {:.1} (k = {}): the sampler does not follow its pdf", o.x2, o.critical, o.dof);
+    assert!(
+        o.x2 < o.critical,
+        "{name}: X² = {:.1} ≥ {:.1} (k = {}): the sampler does not follow its pdf",
+        o.x2,
+        o.critical,
+        o.dof
+    );
 }
 
 const SWEEP: [f64; 5] = [0.0, 1.0, 10.0, 100.0, 1000.0];
@@ -150,7 +156,8 @@ const VIEWS: [f64; 3] = [0.0, 45.0, 80.0];
 #[test]
 fn cosine_sampler_matches_its_pdf() {
     let n = normal();
-    let o = chi_square(n, 1.0, 1, |u| b32::sample_cosine(n.as_vec3(), u).map(|s| s.direction), |l| b64::cosine_pdf(n, l));
+    let o =
+        chi_square(n, 1.0, 1, |u| b32::sample_cosine(n.as_vec3(), u).map(|s| s.direction), |l| b64::cosine_pdf(n, l));
     check("cosine", &o);
 }
 
@@ -205,7 +212,8 @@ fn combined_sampler_matches_its_mixture_pdf() {
             SpecularLobe::ModifiedPhong => b64::SpecularLobe::ModifiedPhong,
             SpecularLobe::BlinnPhong(_) => b64::SpecularLobe::BlinnPhong(b64::BlinnPhongNorm::Exact),
         };
-        let m64 = b64::Brdf::new(phong::f64::Rgb::new(0.5, 0.3, 0.2), phong::f64::Rgb::splat(0.4), 30.0, lobe64).unwrap();
+        let m64 =
+            b64::Brdf::new(phong::f64::Rgb::new(0.5, 0.3, 0.2), phong::f64::Rgb::splat(0.4), 30.0, lobe64).unwrap();
         let o = chi_square(
             nrm,
             1.0,

@@ -19,11 +19,13 @@ fn viewer(theta: f64) -> DVec3 {
     DVec3::new(theta.sin(), 0.0, theta.cos())
 }
 
-/// Quadrature tolerance: the midpoint rule at `resolution(n)` (≥ 12 cells per lobe
-/// width, h ≤ π/192) has error O(h²·|g''|); measured on these cases (n = 0 … 1000,
-/// θ_V = 0 … 80°) it is below 3e-5 (the tests print the worst). 1e-4 leaves a margin of
-/// 3 and still catches any constant that is off by 0.01 %; a wrong `n+1` (vs `n+2`) is off by
-/// 1/(n+2) ≥ 0.1 % for every n ≤ 1000.
+/// Quadrature tolerance. The 2D rule (`hemisphere_integral` at `resolution(n)`: ≥ 12
+/// Gauss–Legendre nodes per lobe width) is measured against the closed forms at V = N to
+/// 2e-9 (printed). For a tilted viewer the reference is the 1D Simpson integral of the
+/// sampler's acceptance probability, whose integrand has a kink (where a whole azimuth
+/// circle of the lobe clears the horizon) and so converges only as O(h): measured
+/// difference ≤ 3e-5 (printed). 1e-4 leaves a margin of 3 and still catches a constant off by
+/// 0.01 %: a wrong `n+1` (vs `n+2`) is off by 1/(n+2) ≥ 0.1 % for every n ≤ 1000.
 const QUAD_TOL: f64 = 1e-4;
 
 // n = 1000 needs 620 × 1240 nodes: one viewer only, to keep the debug run short.
@@ -37,12 +39,13 @@ fn views(n: f64) -> &'static [f64] {
 #[test]
 fn cosine_pdf_integrates_to_one() {
     let total = hemisphere_integral(96, |l| b64::cosine_pdf(DVec3::Z, l));
+    println!("cosine: |∫ pdf − 1| = {:.3e}", (total - 1.0).abs());
     assert!((total - 1.0).abs() < QUAD_TOL, "∫ cos θ/π dω = {total}, expected 1");
 }
 
 #[test]
 fn modified_phong_pdf_integrates_to_its_acceptance_probability() {
-    let mut worst: f64 = 0.0;
+    let (mut worst, mut worst_closed): (f64, f64) = (0.0, 0.0);
     for n in SWEEP {
         for &deg in views(n) {
             let v = viewer(deg.to_radians());
@@ -57,16 +60,17 @@ fn modified_phong_pdf_integrates_to_its_acceptance_probability() {
                 "n = {n}, θ_V = {deg}°: ∫ pdf dω = {total}, P(accept) = {expected}"
             );
             if deg == 0.0 {
+                worst_closed = worst_closed.max((total - 1.0).abs());
                 assert!((total - 1.0).abs() < QUAD_TOL, "n = {n}, V = N: ∫ pdf dω = {total}, expected 1");
             }
         }
     }
-    println!("modified Phong: max |∫ pdf − P(accept)| = {worst:.3e}");
+    println!("modified Phong: max |∫ pdf − P(accept)| = {worst:.3e}; at V = N, max |∫ pdf − 1| = {worst_closed:.3e}");
 }
 
 #[test]
 fn blinn_phong_pdf_integrates_to_its_acceptance_probability() {
-    let mut worst: f64 = 0.0;
+    let (mut worst, mut worst_closed): (f64, f64) = (0.0, 0.0);
     for n in SWEEP {
         for &deg in views(n) {
             let v = viewer(deg.to_radians());
@@ -81,11 +85,14 @@ fn blinn_phong_pdf_integrates_to_its_acceptance_probability() {
                 // Closed form at V = N: half vectors beyond 45° are rejected,
                 // P = 1 − cos(45°)^(n+1) = 1 − 2^(−(n+1)/2).
                 let closed = 1.0 - 2f64.powf(-(n + 1.0) / 2.0);
+                worst_closed = worst_closed.max((total - closed).abs());
                 assert!((total - closed).abs() < QUAD_TOL, "n = {n}, V = N: ∫ pdf dω = {total}, expected {closed}");
             }
         }
     }
-    println!("Blinn-Phong: max |∫ pdf − P(accept)| = {worst:.3e}");
+    println!(
+        "Blinn-Phong: max |∫ pdf − P(accept)| = {worst:.3e}; at V = N, max |∫ pdf − (1 − 2^(−(n+1)/2))| = {worst_closed:.3e}"
+    );
 }
 
 /// Monte Carlo check of the acceptance probabilities themselves against the f32 samplers:
@@ -110,7 +117,10 @@ fn samplers_accept_as_often_as_their_pdf_mass() {
             for (name, h, p) in [("modified Phong", hits[0], expected[0]), ("Blinn-Phong", hits[1], expected[1])] {
                 let frac = h as f64 / N as f64;
                 let tol = 4.5 * (p * (1.0 - p) / N as f64).sqrt() + 1e-3;
-                assert!((frac - p).abs() < tol, "{name}, n = {n}, θ_V = {deg}°: P(Some) = {frac}, expected {p} ± {tol}");
+                assert!(
+                    (frac - p).abs() < tol,
+                    "{name}, n = {n}, θ_V = {deg}°: P(Some) = {frac}, expected {p} ± {tol}"
+                );
             }
         }
     }
@@ -180,7 +190,8 @@ fn pdf_and_brdf_underflow_together() {
             let t = k as f32 / 2000.0 * 1.5;
             let l = Vec3::new(-t.sin(), 0.0, t.cos());
             let (fp, pp) = (b32::modified_phong(Vec3::Z, l, v, n), b32::modified_phong_pdf(Vec3::Z, l, v, n));
-            let (fb, pb) = (b32::blinn_phong(Vec3::Z, l, v, n, BlinnPhongNorm::Exact), b32::blinn_phong_pdf(Vec3::Z, l, v, n));
+            let (fb, pb) =
+                (b32::blinn_phong(Vec3::Z, l, v, n, BlinnPhongNorm::Exact), b32::blinn_phong_pdf(Vec3::Z, l, v, n));
             assert!(fp == 0.0 || pp > 0.0, "n = {n}, L = {l}: modified Phong f = {fp}, pdf = {pp}");
             assert!(fb == 0.0 || pb > 0.0, "n = {n}, L = {l}: Blinn-Phong f = {fb}, pdf = {pb}");
         }
