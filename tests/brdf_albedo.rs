@@ -62,6 +62,10 @@ fn albedo_at_normal(lobe: Lobe, n: f64) -> f64 {
     }
 }
 
+/// `(N·L)/π` is a low-degree trigonometric polynomial: the quadrature is exact to rounding
+/// (measured 3e-14), so Lambert is checked to 1e-9, which catches `1/π` rounded to 5 digits.
+const LAMBERT_TOL: f64 = 1e-9;
+
 #[test]
 fn lambert_albedo_is_kd_for_every_view() {
     let kd = phong::f64::Rgb::new(0.2, 0.5, 0.8);
@@ -69,13 +73,13 @@ fn lambert_albedo_is_kd_for_every_view() {
     for deg in [0.0, 30.0, 60.0, 85.0] {
         let v = viewer(deg);
         let a = albedo(0.0, v, |l, v| b64::lambert(DVec3::Z, l, v));
-        assert!((a - 1.0).abs() < QUAD_TOL, "θ_V = {deg}°: Lambert albedo {a}, expected 1");
+        assert!((a - 1.0).abs() < LAMBERT_TOL, "θ_V = {deg}°: Lambert albedo {a}, expected 1");
         for (ch, want) in [(0, kd.r), (1, kd.g), (2, kd.b)] {
             let a = albedo(0.0, v, |l, v| {
                 let f = m.eval(DVec3::Z, l, v);
                 [f.r, f.g, f.b][ch]
             });
-            assert!((a - want).abs() < QUAD_TOL, "θ_V = {deg}°, channel {ch}: albedo {a}, expected kd = {want}");
+            assert!((a - want).abs() < LAMBERT_TOL, "θ_V = {deg}°, channel {ch}: albedo {a}, expected kd = {want}");
         }
     }
 }
