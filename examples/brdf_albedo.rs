@@ -1,0 +1,158 @@
+//! Directional albedo `a(V) = ∫ f_r(L, V)·(N·L) dω_L` against the shininess n, for every
+//! normalised lobe of `phong::brdf`, at normal incidence and at θ_V = 60°: the chart of
+//! `docs/brdf.md`.
+//!
+//! ```text
+//! cargo run --release --example brdf_albedo [OUT_DIR]     # default: docs/img
+//! ```
+//!
+//! Writes `OUT_DIR/brdf_albedo.csv` and `OUT_DIR/brdf_albedo.svg` and prints the maximum
+//! albedo of each lobe over the sweep. The albedo is integrated on the f64 twin
+//! (`phong::f64::brdf`) by a deterministic rule: 4-point Gauss–Legendre panels in θ
+//! (clustered at the horizon) × the midpoint rule in φ, with about 10 nodes across the
+//! lobe; its error against the closed forms at V = N is printed too.
+
+use glam::DVec3;
+use phong::f64::brdf::{self, BlinnPhongNorm};
+use plotters::prelude::*;
+use std::f64::consts::PI;
+use std::fmt::Write as _;
+
+const GL_X: [f64; 4] =
+    [-0.861_136_311_594_052_6, -0.339_981_043_584_856_3, 0.339_981_043_584_856_3, 0.861_136_311_594_052_6];
+const GL_W: [f64; 4] =
+    [0.347_854_845_137_453_9, 0.652_145_154_862_546_1, 0.652_145_154_862_546_1, 0.347_854_845_137_453_9];
+
+/// `∫ g(L) dω` over the upper hemisphere of +Z (see the module docs for the rule).
+fn hemisphere(n: f64, g: impl Fn(DVec3) -> f64) -> f64 {
+    let panels = ((0.5 * PI) / (0.1 / (n + 1.0).sqrt()) / 4.0).ceil().max(16.0) as usize;
+    let n_phi = 8 * panels;
+    let (ds, dp) = (1.0 / panels as f64, 2.0 * PI / n_phi as f64);
+    let mut sum = 0.0;
+    for i in 0..panels {
+        for (x, w) in GL_X.iter().zip(GL_W) {
+            let s = (i as f64 + 0.5 + 0.5 * x) * ds;
+            let theta = 0.5 * PI * (1.0 - (1.0 - s) * (1.0 - s));
+            let ring: f64 = (0..n_phi)
+                .map(|j| {
+                    let phi = (j as f64 + 0.5) * dp;
+                    g(DVec3::new(theta.sin() * phi.cos(), theta.sin() * phi.sin(), theta.cos()))
+                })
+                .sum();
+            sum += 0.5 * w * ring * PI * (1.0 - s) * theta.sin();
+        }
+    }
+    sum * ds * dp
+}
+
+/// The five lobes, per unit reflectance.
+const LOBES: [&str; 5] =
+    ["Lambert", "modified Phong", "Blinn-Phong exact", "Blinn-Phong (n+8)/(8π)", "Blinn-Phong (n+2)/(8π)"];
+
+fn lobe(i: usize, l: DVec3, v: DVec3, n: f64) -> f64 {
+    let z = DVec3::Z;
+    match i {
+        0 => brdf::lambert(z, l, v),
+        1 => brdf::modified_phong(z, l, v, n),
+        2 => brdf::blinn_phong(z, l, v, n, BlinnPhongNorm::Exact),
+        3 => brdf::blinn_phong(z, l, v, n, BlinnPhongNorm::Approximate),
+        _ => brdf::blinn_phong(z, l, v, n, BlinnPhongNorm::Microfacet),
+    }
+}
+
+/// The albedo at V = N in closed form (docs/brdf.md): the bare Blinn lobe integrates to
+/// `8π(2^(−n/2) + n)/((n+2)(n+4))`.
+fn closed_form_at_normal(i: usize, n: f64) -> f64 {
+    let bare = (2f64.powf(-n / 2.0) + n) / ((n + 2.0) * (n + 4.0));
+    match i {
+        0..=2 => 1.0,
+        3 => (n + 8.0) * bare,
+        _ => (n + 2.0) * bare,
+    }
+}
+
+fn main() -> Result<(), Box<dyn std::error::Error>> {
+    let out = std::env::args().nth(1).unwrap_or_else(|| "docs/img".to_owned());
+    std::fs::create_dir_all(&out)?;
+    // n from 0 and then 0.1 … 1000, 12 points per decade.
+    let ns: Vec<f64> = std::iter::once(0.0).chain((0..=48).map(|k| 10f64.powf(-1.0 + k as f64 / 12.0))).collect();
+    let views = [0.0_f64, 60.0];
+    let mut csv =
+        String::from("n,view_deg,lambert,modified_phong,blinn_phong_exact,blinn_phong_approx,blinn_phong_microfacet\n");
+    // albedo[view][lobe] = [(n, a)]
+    let mut albedo = vec![vec![Vec::new(); LOBES.len()]; views.len()];
+    let mut worst_closed: f64 = 0.0;
+    for (vi, deg) in views.iter().enumerate() {
+        let v = DVec3::new(deg.to_radians().sin(), 0.0, deg.to_radians().cos());
+        for &n in &ns {
+            write!(csv, "{n},{deg}")?;
+            for (li, series) in albedo[vi].iter_mut().enumerate() {
+                let a = hemisphere(n, |l| lobe(li, l, v, n) * l.z);
+                if *deg == 0.0 {
+                    worst_closed = worst_closed.max((a - closed_form_at_normal(li, n)).abs());
+                }
+                series.push((n, a));
+                write!(csv, ",{a:.9}")?;
+            }
+            csv.push('\n');
+        }
+    }
+    std::fs::write(format!("{out}/brdf_albedo.csv"), &csv)?;
+
+    println!("directional albedo over n ∈ {{0}} ∪ [0.1, 1000] (49 log-spaced values), θ_V ∈ {{0°, 60°}}:");
+    println!("{:<26} {:>12} {:>8} {:>8}", "lobe", "max albedo", "at n", "θ_V");
+    for (li, name) in LOBES.iter().enumerate() {
+        let (mut best, mut at) = (f64::MIN, (0.0, 0.0));
+        for (vi, deg) in views.iter().enumerate() {
+            for &(n, a) in &albedo[vi][li] {
+                if a > best {
+                    (best, at) = (a, (n, *deg));
+                }
+            }
+        }
+        println!("{name:<26} {best:>12.9} {:>8.3} {:>7}°", at.0, at.1);
+    }
+    println!("quadrature vs closed form at V = N: max |error| = {worst_closed:.1e}");
+
+    // The chart: log n on x (n = 0 is the first CSV row, not drawn), albedo on y.
+    let svg = format!("{out}/brdf_albedo.svg");
+    let root = SVGBackend::new(&svg, (820, 560)).into_drawing_area();
+    root.fill(&WHITE)?;
+    let mut chart = ChartBuilder::on(&root)
+        .caption("Directional albedo of the normalised lobes (per unit reflectance)", ("sans-serif", 20))
+        // At V = N, Lambert, modified Phong and exact Blinn-Phong all lie on 1.
+        .margin(12)
+        .x_label_area_size(40)
+        .y_label_area_size(56)
+        .build_cartesian_2d((0.1f64..1000f64).log_scale(), 0.0f64..1.75f64)?;
+    chart
+        .configure_mesh()
+        .x_desc("shininess n (log scale)")
+        .y_desc("albedo ∫ f_r cos θ dω")
+        .x_label_formatter(&|x| format!("{x}"))
+        .draw()?;
+    let colors = [BLACK, RED, BLUE, GREEN, MAGENTA];
+    for (li, name) in LOBES.iter().enumerate() {
+        let c = colors[li];
+        chart
+            .draw_series(LineSeries::new(albedo[0][li].iter().copied().filter(|p| p.0 > 0.0), c.stroke_width(2)))?
+            .label(format!("{name}, V = N"))
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2)));
+        chart
+            .draw_series(LineSeries::new(
+                albedo[1][li].iter().copied().filter(|p| p.0 > 0.0),
+                c.mix(0.5).stroke_width(1),
+            ))?
+            .label(format!("{name}, θ_V = 60°"))
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c.mix(0.5).stroke_width(1)));
+    }
+    chart
+        .configure_series_labels()
+        .position(SeriesLabelPosition::UpperRight)
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .draw()?;
+    root.present()?;
+    println!("wrote {out}/brdf_albedo.csv and {svg}");
+    Ok(())
+}
