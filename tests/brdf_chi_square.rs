@@ -14,8 +14,8 @@
 //! Statistic: `X² = Σ (O − E)²/E` over the kept bins and the rest bin, with
 //! `k = (number of kept bins)` degrees of freedom (bins − 1). The null hypothesis (the
 //! sampler draws from its pdf) is rejected at significance α = 0.001 per histogram, the
-//! critical value from the Wilson–Hilferty approximation. With 34 histograms the chance
-//! that a correct sampler fails *some* histogram for a random seed is about 3.3 %; the seeds
+//! critical value from the Wilson–Hilferty approximation. With 33 histograms the chance
+//! that a correct sampler fails *some* histogram for a random seed is about 3.2 %; the seeds
 //! are fixed, so the test is deterministic. Each result is printed (`--nocapture`).
 
 mod brdf_common;

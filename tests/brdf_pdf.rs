@@ -28,7 +28,7 @@ fn viewer(theta: f64) -> DVec3 {
 /// 0.01 %: a wrong `n+1` (vs `n+2`) is off by 1/(n+2) ≥ 0.1 % for every n ≤ 1000.
 const QUAD_TOL: f64 = 1e-4;
 
-// n = 1000 needs 620 × 1240 nodes: one viewer only, to keep the debug run short.
+// n = 1000 needs 500 × 1000 nodes: one viewer only, to keep the debug run short.
 const SWEEP: [f64; 7] = [0.0, 0.5, 1.0, 4.0, 20.0, 100.0, 1000.0];
 const VIEWS_DEG: [f64; 4] = [0.0, 30.0, 60.0, 80.0];
 

@@ -9,8 +9,8 @@
 //!
 //! It has no branch and no near-singular case: the only division is by `s + z` with
 //! `|s + z| ≥ 1`, so its error is a few ulps for every unit axis, including `±Z` and the
-//! `z ≈ 0` band where Frisvad's 2012 version loses precision. (`sign(−0) = −1`, which keeps
-//! `s + z` away from 0 there too.)
+//! neighbourhood of `z = −1`, where Frisvad's 2012 version divides by `1 + z` and loses
+//! precision. (`sign(−0) = −1`, which keeps `s + z` away from 0 at `z = −0` too.)
 
 use super::super::real::{Real, Vec3};
 
