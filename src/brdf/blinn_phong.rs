@@ -25,6 +25,16 @@ use crate::math;
 /// normalised distribution `D = (n+2)/(2π)·(N·H)^n` times its implicit geometry term
 /// `G/(4(N·L)(N·V)) = 1/4`) with the Fresnel term taken as 1 (white specular colour); it
 /// loses energy at low `n`.
+///
+/// ```
+/// use phong::brdf::{BlinnPhongNorm, blinn_phong_normalization as c};
+/// // n = 0: 1/π for the two energy-normalised constants, 1/(4π) for three.js'.
+/// assert_eq!(c(0.0, BlinnPhongNorm::Exact), c(0.0, BlinnPhongNorm::Approximate));
+/// assert!((c(0.0, BlinnPhongNorm::Microfacet) - 0.0795775).abs() < 1e-7);
+/// // n = 8: exact 10·12/(8π(1/16 + 8)) = 120/202.633 = 0.592204; approximate 16/(8π) = 0.636620 (+7.5 %).
+/// assert!((c(8.0, BlinnPhongNorm::Exact) - 0.592204).abs() < 1e-6);
+/// assert!((c(8.0, BlinnPhongNorm::Approximate) - 0.636620).abs() < 1e-6);
+/// ```
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub enum BlinnPhongNorm {
     /// Giesen's exact constant: albedo 1 at normal incidence, ≤ 1 elsewhere. The default.

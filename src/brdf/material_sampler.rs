@@ -16,6 +16,11 @@ use core::fmt;
 ///
 /// The physically based counterpart of the crate's [`Lobe`](crate::Lobe): as there, for a
 /// highlight of about the same size Blinn-Phong needs about four times Phong's exponent.
+///
+/// ```
+/// use phong::brdf::{BlinnPhongNorm, SpecularLobe};
+/// assert_eq!(SpecularLobe::default(), SpecularLobe::BlinnPhong(BlinnPhongNorm::Exact));
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum SpecularLobe {
     /// [`modified_phong`](super::modified_phong): `(n+2)/(2π)·max(R·V, 0)^n`, sampled about
@@ -91,6 +96,19 @@ impl From<EnergyError> for BrdfError {
 /// - `value`: `f_r(L, V)` of the whole material (both lobes), per channel, sr⁻¹.
 ///
 /// The throughput of the bounce is [`weight`](BrdfSample::weight) = `value·cos_theta/pdf`.
+///
+/// ```
+/// use phong::brdf::{Brdf, SpecularLobe};
+/// use phong::Rgb;
+/// use glam::Vec3;
+/// let m = Brdf::new(Rgb::splat(0.5), Rgb::BLACK, 1.0, SpecularLobe::ModifiedPhong)?;
+/// // Diffuse only (p_s = 0): u = (3/4, 0) gives cos θ = 1/2, pdf = 1/(2π),
+/// // f_r = 0.5/π, weight = f_r·cos θ/pdf = 0.5.
+/// let s = m.sample(Vec3::Z, Vec3::Z, [0.75, 0.0]).unwrap();
+/// assert!((s.cos_theta - 0.5).abs() < 1e-6 && (s.pdf - 0.159155).abs() < 1e-6);
+/// assert!((s.value.r - 0.159155).abs() < 1e-6 && (s.weight().r - 0.5).abs() < 1e-6);
+/// # Ok::<(), phong::brdf::BrdfError>(())
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct BrdfSample {
     /// The sampled unit direction, away from the surface.
