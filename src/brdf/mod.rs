@@ -43,7 +43,9 @@
 //!   only gate on `N·L`.
 //! - `n` (the shininess) is finite and ≥ 0; negative `n` is read as 0. `0^0 = 1`, as in the
 //!   classic terms: at `n = 0` both normalised specular lobes are the constant `1/π` over
-//!   the whole upper hemisphere (the invariant tf-graphics tests).
+//!   the whole upper hemisphere (the invariant tf-graphics tests). `n = ∞` (a mirror, a
+//!   delta distribution) has no finite BRDF: the lobe functions then return NaN or ∞, and
+//!   [`Brdf::new`] refuses it.
 //! - Pure functions: `no_std`, no allocation, no panic. NaN in a direction makes the
 //!   `> 0` gates fail, so `f_r` and the pdfs give 0 and the samplers `None`.
 //! - Every power `x^n` of a lobe goes through one private function (today the crate's
