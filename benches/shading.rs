@@ -95,6 +95,12 @@ fn bench(c: &mut Criterion) {
             b.iter(|| naive_choice(black_box(s), black_box(&m), black_box(&t)))
         });
     }
+    g.bench_function("cheapest/1 sun, face away from the highlight", |b| {
+        b.iter(|| Scheme::cheapest(black_box(&simple), black_box(&m), black_box(&away), TOL))
+    });
+    g.bench_function("shade_once/1 sun, face away from the highlight", |b| {
+        b.iter(|| black_box(&simple).shade(black_box(&m), black_box(away.positions[0]), black_box(away.normals[0])))
+    });
     g.finish();
 
     let mut g = c.benchmark_group("triangle_away_from_highlight");

@@ -188,6 +188,9 @@ fn lobe_curvature_bound(
 /// `n = 500` that is `500·8ε ≈ 5e-4`: f32 Phong shading itself is no more accurate there.
 const ROUNDING: f32 = 8.0 * f32::EPSILON;
 
+/// An upper bound on a lobe far from its highlight (see [`lobe_bounds`]).
+const NEGLIGIBLE: f32 = 1e-12;
+
 /// The specular lobe `F(c) = max(c, 0)^n` over `c ∈ [c_lo, c_hi]`: its range, the bound on
 /// its interpolation error, and its rounding allowance `ROUNDING·sup|F'|`.
 ///
@@ -208,6 +211,13 @@ fn lobe_bounds(
     first_order: f32,
     gate_crosses: bool,
 ) -> LobeBounds {
+    // Far from the highlight: ln c ≤ c − 1 gives c^n ≤ e^(−n(1−c)) < e^(−28) < 1e-12 over
+    // the whole range: a valid (and, next to any useful tolerance, zero) bound on the
+    // lobe, its range and its error, with no powf (whose subnormal results, e.g.
+    // 0.13^50 ≈ 5e-45, are several times slower on common CPUs).
+    if n * (1.0 - c_hi) > 28.0 {
+        return LobeBounds { lo: 0.0, hi: NEGLIGIBLE, error: NEGLIGIBLE, rounding: 0.0 };
+    }
     let s_hi = math::powf(c_hi.max(0.0), n);
     let s_lo = math::powf(c_lo.max(0.0), n);
     // sup F' = n·c^(n−1): at c_hi for n ≥ 1, toward c_lo for n < 1.
@@ -615,6 +625,18 @@ mod tests {
         let wide = Cone::from_sin(0.866_025_4).plus(Cone::from_sin(1.0));
         assert!((wide.cos + 0.866_025_4).abs() < 1e-6 && (wide.sin - 0.5).abs() < 1e-6);
         assert_eq!(cos_range(Vec3::X, b, wide).0, -1.0);
+    }
+
+    #[test]
+    fn far_from_the_highlight_the_lobe_is_negligible_without_powf() {
+        // n = 100, c ≤ 0.7: n(1 − c) = 30 > 28, and 0.7^100 ≈ 3.2e-16 < 1e-12.
+        let none = (Spread::NONE, Spread::NONE);
+        let b = lobe_bounds(100.0, 0.1, 0.7, none, 0.0, false);
+        assert_eq!((b.lo, b.hi, b.error), (0.0, NEGLIGIBLE, NEGLIGIBLE));
+        assert!(math::powf(0.7_f32, 100.0) <= NEGLIGIBLE);
+        // Inside the threshold the power is computed: n(1 − c) = 25, 0.75^100 ≈ 3.2e-13.
+        let b = lobe_bounds(100.0, 0.1, 0.75, none, 0.0, false);
+        assert!((b.hi - math::powf(0.75_f32, 100.0)).abs() <= 1e-18, "{}", b.hi);
     }
 
     #[test]
