@@ -62,6 +62,9 @@ proptest! {
     fn gouraud_and_phong_reproduce_shade_at_the_vertices(
         p in [point(), point(), point()], n in coherent_normals(), m in material(), (l, v) in light_and_viewer(),
     ) {
+        // For n < 1 the lobe's slope n·c^(n−1) is unbounded near c = 0: an ulp in N is no
+        // longer an ulp-scale change of the colour.
+        prop_assume!(m.shininess() >= 1.0);
         let lights = [l];
         let s = Lighting::new(Rgb::splat(0.2), &lights, v);
         let t = Triangle::new(p, n);
@@ -100,6 +103,7 @@ proptest! {
     fn all_three_agree_on_a_flat_face_under_distant_light(
         p in [point(), point(), point()], m in material(), l in unit(), v in unit(), w in bary(),
     ) {
+        prop_assume!(m.shininess() >= 1.0); // as above: a Lipschitz lobe
         let face = Triangle::new(p, [Vec3::Z; 3]).face_normal();
         let t = Triangle::new(p, [face; 3]);
         let lights = [Light::directional(l, Rgb::WHITE)];
@@ -124,8 +128,12 @@ proptest! {
         let normal = t.normal_at(w);
         prop_assert!((normal.length() - 1.0).abs() <= 4.0 * f32::EPSILON, "{} has length {}", normal, normal.length());
         let ph = PhongShading::new(&Lighting::new(Rgb::BLACK, &[], Viewer::OPENGL_DEFAULT), &Material::OPENGL_DEFAULT, &t);
-        // The prepared form re-normalises the (already unit) vertex normals: an ulp apart.
-        prop_assert!((ph.normal_at(w) - normal).length() <= 4.0 * f32::EPSILON, "{} vs {}", ph.normal_at(w), normal);
+        // The prepared form re-normalises the (already unit) vertex normals, which moves each
+        // by ≲ 2ε; the sum m moves by ≲ 2ε, its direction by ≲ 2ε/‖m‖ (random normals may
+        // nearly cancel), plus 2ε for normalising.
+        let m = (n[0] * w.x + n[1] * w.y + n[2] * w.z).length();
+        let tol = 4.0 * f32::EPSILON * (1.0 + 1.0 / m);
+        prop_assert!((ph.normal_at(w) - normal).length() <= tol, "{} vs {} (‖m‖ = {})", ph.normal_at(w), normal, m);
     }
 
     /// Opposite vertex normals cancel halfway: the colour stays finite and uses the face
