@@ -59,6 +59,14 @@
 //!   is used, as glam does. One of the two is required.
 //! - `approx`: [`approx`](https://docs.rs/approx) 0.5's `AbsDiffEq`, `RelativeEq` and
 //!   `UlpsEq` for [`Rgb`] (the version glam's own `approx` support uses).
+//! - `serde`: `Serialize` and `Deserialize` for [`Rgb`], [`Material`], [`Light`] and the
+//!   types they contain ([`Source`], [`Attenuation`], [`Spot`], [`Lobe`], [`Viewer`]), in
+//!   both precisions; deserialising runs the validating constructors, so a file cannot
+//!   hold a material or light they would refuse. Turns on `glam/serde`.
+//! - `bytemuck`: `Pod` and `Zeroable` for [`Rgb`] and [`GpuMaterial`] (the material laid
+//!   out for std140/std430 shader buffers). Turns on `glam/bytemuck`.
+//! - `mint`: glam's own [`mint`](https://docs.rs/mint) conversions, so `mint::Vector3`
+//!   values from other crates convert to the `Vec3` this API takes with `.into()`.
 //!
 //! The crate is `#![no_std]` unless `std` is on, never allocates (lights come in as a
 //! slice), and contains no `unsafe` code.
@@ -73,6 +81,7 @@ compile_error!(
      (for no_std targets: `--no-default-features --features libm`)"
 );
 
+mod gpu_material;
 mod lobe;
 mod math;
 mod single;
@@ -80,4 +89,5 @@ mod single;
 pub mod f64;
 pub mod srgb;
 
+pub use gpu_material::GpuMaterial;
 pub use single::*;

@@ -9,6 +9,7 @@ use crate::math;
 
 /// Where a [`Light`] is.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub enum Source {
     /// A light at infinity (the sun): the same direction everywhere. `to_light` is the
     /// unit direction from the surface toward the light, or zero (a light that
@@ -29,6 +30,7 @@ pub enum Source {
 ///
 /// Directional lights ignore it (OpenGL: attenuation is 1 for a light at infinity).
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Attenuation {
     /// `kc`, ≥ 0 (OpenGL default 1).
     pub constant: Real,
@@ -74,6 +76,8 @@ impl Default for Attenuation {
 /// `spot = c^e` if `c ≥ cos(cutoff)` and `c > 0`, else `0`.
 /// The cutoff is an angle in **radians** (OpenGL takes degrees), in [0, π/2].
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(into = "super::serde_forms::SpotForm", try_from = "super::serde_forms::SpotForm"))]
 pub struct Spot {
     pub(crate) direction: Vec3,
     pub(crate) cutoff: Real,
@@ -193,6 +197,11 @@ pub struct Incident {
 /// # Ok::<(), phong::LightError>(())
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    serde(into = "super::serde_forms::LightForm", try_from = "super::serde_forms::LightForm")
+)]
 pub struct Light {
     pub(crate) source: Source,
     pub(crate) color: Rgb,

@@ -4,6 +4,7 @@
 ///
 /// Both are in [`reflection`](crate::reflection); see there for the formulas.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub enum Lobe {
     /// Phong (1975): `max(R·V, 0)^n`, with `R` the mirror of `L` about `N`.
     Phong,

@@ -33,6 +33,11 @@ use crate::lobe::Lobe;
 /// # Ok::<(), phong::MaterialError>(())
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    serde(into = "super::serde_forms::MaterialForm", try_from = "super::serde_forms::MaterialForm")
+)]
 pub struct Material {
     pub(crate) ambient: Rgb,
     pub(crate) diffuse: Rgb,

@@ -44,6 +44,8 @@ use core::ops::{Add, AddAssign, Mul, MulAssign, Sub, SubAssign};
 /// let encoded: Rgb = Srgb8::new(128, 128, 128); // error: mismatched types
 /// ```
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "bytemuck", derive(bytemuck::Pod, bytemuck::Zeroable))]
 #[repr(C)]
 pub struct Rgb {
     /// Red channel, linear.

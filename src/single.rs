@@ -15,10 +15,15 @@ mod light;
 mod lighting;
 #[path = "material.rs"]
 mod material;
+#[path = "mtl.rs"]
+mod mtl;
 #[path = "reflection/mod.rs"]
 pub mod reflection;
 #[path = "rgb.rs"]
 mod rgb;
+#[cfg(feature = "serde")]
+#[path = "serde_forms.rs"]
+mod serde_forms;
 #[path = "viewer.rs"]
 mod viewer;
 
@@ -27,5 +32,6 @@ pub use error::{LightError, MaterialError, ParameterError};
 pub use light::{Attenuation, Incident, Light, Source, Spot};
 pub use lighting::{Lighting, ShadeParts};
 pub use material::Material;
+pub use mtl::{Mtl, MtlError};
 pub use rgb::Rgb;
 pub use viewer::Viewer;

@@ -21,6 +21,7 @@ use super::real::Vec3;
 /// assert_eq!(Viewer::Local(Vec3::new(0.0, 3.0, 4.0)).to_viewer(Vec3::ZERO), Vec3::new(0.0, 0.6, 0.8));
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub enum Viewer {
     /// A viewer at infinity, in this direction from every surface point (any length).
     Infinite(Vec3),

@@ -1,0 +1,19 @@
+//! A small software rasteriser for the examples, written to be copied into a renderer.
+//!
+//! - [`mesh`]: triangle meshes, a UV sphere and an icosphere, with outward normals;
+//! - [`raster`]: a camera and a triangle rasteriser with a depth buffer and
+//!   perspective-correct barycentric coordinates, calling you back per pixel;
+//! - [`canvas`]: a linear-RGB framebuffer, box-filter downsampling (antialiasing), and
+//!   sRGB-encoded PNG output through the `png` crate;
+//! - [`text`]: a system font for labels, drawn with `plotters` (optional: without a font
+//!   the images are the same, unlabelled).
+//!
+//! Shading happens in linear RGB, in the callback you pass to [`raster::draw_mesh`], with
+//! `phong`'s public API; encoding to sRGB happens once, when a canvas is written.
+
+#![allow(dead_code, reason = "each example uses a different part of these helpers")]
+
+pub mod canvas;
+pub mod mesh;
+pub mod raster;
+pub mod text;

@@ -1,0 +1,130 @@
+//! The `serde` forms of the validated types (feature `serde`): what [`Material`], [`Light`]
+//! and [`Spot`] look like when serialised, and the validation on the way back in.
+//!
+//! The plain value types ([`Rgb`], [`Lobe`](crate::Lobe), [`Source`],
+//! [`Attenuation`](super::Attenuation), [`Viewer`](super::Viewer)) derive `Serialize` and
+//! `Deserialize` field by field. The three types below keep invariants that a constructor
+//! establishes (reflectances finite and ≥ 0, unit directions, `cos(cutoff)` cached), so
+//! they serialise through a plain "form" and deserialise by running the same constructors:
+//! a file cannot smuggle in a negative shininess or a spot cone wider than π/2. The error
+//! is the constructors' [`ParameterError`], reported by the deserialiser as a custom error
+//! (`"invalid shininess = -1: must be finite and >= 0"`).
+//!
+//! Round trips are exact: a serialised direction is already unit length, and is kept as
+//! stored when it is unit to within 4 ulps (normalising it again could move it by one
+//! ulp); any other direction is normalised, as the constructors do.
+
+use super::direction::unit_or_zero;
+use super::error::ParameterError;
+use super::light::{Attenuation, Light, Source, Spot};
+use super::material::Material;
+use super::real::{Real, Vec3};
+use super::rgb::Rgb;
+use crate::lobe::Lobe;
+use serde::{Deserialize, Serialize};
+
+/// `v` if it is unit length to within 4 ulps of 1 (as every stored direction is), else
+/// `v / ‖v‖` (or zero), as the constructors do.
+fn unit_as_stored(v: Vec3) -> Vec3 {
+    // |‖v‖² − 1| ≤ 4ε: normalising again would change v by at most an ulp; keep it exact.
+    if (v.length_squared() - 1.0).abs() <= 4.0 * Real::EPSILON { v } else { unit_or_zero(v) }
+}
+
+/// The serialised form of a [`Material`]: its six properties, by name.
+///
+/// `emission` (default black) and `lobe` (default Blinn-Phong) may be left out.
+#[derive(Serialize, Deserialize)]
+#[serde(rename = "Material", deny_unknown_fields)]
+pub(crate) struct MaterialForm {
+    ambient: Rgb,
+    diffuse: Rgb,
+    specular: Rgb,
+    #[serde(default)]
+    emission: Rgb,
+    shininess: Real,
+    #[serde(default)]
+    lobe: Lobe,
+}
+
+impl From<Material> for MaterialForm {
+    fn from(m: Material) -> MaterialForm {
+        MaterialForm {
+            ambient: m.ambient,
+            diffuse: m.diffuse,
+            specular: m.specular,
+            emission: m.emission,
+            shininess: m.shininess,
+            lobe: m.lobe,
+        }
+    }
+}
+
+impl TryFrom<MaterialForm> for Material {
+    type Error = ParameterError;
+    /// [`Material::new`], then [`Material::with_emission`] and [`Material::with_lobe`].
+    fn try_from(f: MaterialForm) -> Result<Material, ParameterError> {
+        Ok(Material::new(f.ambient, f.diffuse, f.specular, f.shininess)?.with_emission(f.emission)?.with_lobe(f.lobe))
+    }
+}
+
+/// The serialised form of a [`Spot`]: axis, cutoff (radians) and exponent; the cached
+/// cosine is recomputed.
+#[derive(Serialize, Deserialize)]
+#[serde(rename = "Spot", deny_unknown_fields)]
+pub(crate) struct SpotForm {
+    direction: Vec3,
+    cutoff: Real,
+    exponent: Real,
+}
+
+impl From<Spot> for SpotForm {
+    fn from(s: Spot) -> SpotForm {
+        SpotForm { direction: s.direction, cutoff: s.cutoff, exponent: s.exponent }
+    }
+}
+
+impl TryFrom<SpotForm> for Spot {
+    type Error = ParameterError;
+    /// The checks of [`Light::with_spot`], which builds the cone.
+    fn try_from(f: SpotForm) -> Result<Spot, ParameterError> {
+        let carrier = Light::directional(Vec3::ZERO, Rgb::BLACK).with_spot(Vec3::ZERO, f.cutoff, f.exponent)?;
+        let Some(spot) = carrier.spot else { unreachable!("with_spot always sets the cone") };
+        Ok(Spot { direction: unit_as_stored(f.direction), ..spot })
+    }
+}
+
+/// The serialised form of a [`Light`]. `attenuation` (default none) and `spot` (default
+/// none) may be left out.
+#[derive(Serialize, Deserialize)]
+#[serde(rename = "Light", deny_unknown_fields)]
+pub(crate) struct LightForm {
+    source: Source,
+    color: Rgb,
+    #[serde(default)]
+    attenuation: Attenuation,
+    #[serde(default)]
+    spot: Option<Spot>,
+}
+
+impl From<Light> for LightForm {
+    fn from(l: Light) -> LightForm {
+        LightForm { source: l.source, color: l.color, attenuation: l.attenuation, spot: l.spot }
+    }
+}
+
+impl TryFrom<LightForm> for Light {
+    type Error = ParameterError;
+    /// [`Light::directional`] or [`Light::point`], then the checks of
+    /// [`Light::with_attenuation`]; the spot was checked when it was read.
+    fn try_from(f: LightForm) -> Result<Light, ParameterError> {
+        let light = match f.source {
+            Source::Directional { to_light } => Light {
+                source: Source::Directional { to_light: unit_as_stored(to_light) },
+                ..Light::directional(Vec3::ZERO, f.color)
+            },
+            Source::Point { position } => Light::point(position, f.color),
+        };
+        let a = f.attenuation;
+        Ok(Light { spot: f.spot, ..light.with_attenuation(a.constant, a.linear, a.quadratic)? })
+    }
+}
