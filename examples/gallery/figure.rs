@@ -45,7 +45,7 @@ impl Figure {
         for (i, p) in panels.iter().enumerate() {
             let (col, row) = ((i % columns) as u32, (i / columns) as u32);
             let at = ((col * pw + 8) as i32, (row * (ph + CAPTION) + 5) as i32);
-            text::draw(&mut rgb8, width, height, &p.caption, at, 17, RGBColor(225, 225, 225));
+            text::draw(&mut rgb8, width, height, &p.caption, at, 16, RGBColor(225, 225, 225));
         }
         Figure { file, title, width, height, rgb8 }
     }
