@@ -22,7 +22,8 @@ use crate::{Lobe, Material, Rgb};
 /// [`GpuMaterial::LOBE_PHONG`] (0) or [`GpuMaterial::LOBE_BLINN_PHONG`] (1).
 ///
 /// The type itself needs no feature; `bytemuck` adds `Pod` and `Zeroable`, so that
-/// `bytemuck::bytes_of(&gpu)` gives the 64 bytes to upload.
+/// `bytemuck::bytes_of(&gpu)` gives the 64 bytes to upload. Shaders work in f32, so
+/// there is no f64 twin: convert a `phong::f64::Material` by narrowing it first.
 ///
 /// ```
 /// use phong::{GpuMaterial, Lobe, Material, Rgb};

@@ -34,12 +34,19 @@ pub fn lobes() -> Figure {
     {
         let root = BitMapBackend::with_buffer(&mut rgb8, (WIDTH, HEIGHT)).into_drawing_area();
         root.fill(&WHITE).expect("fill");
+        let plots = if labels {
+            let title = "Specular lobes in the plane of incidence: N up, light at 45 deg from the left; \
+                         distance from the origin = lobe value toward that view direction";
+            root.titled(title, (text::FAMILY, 15)).expect("title")
+        } else {
+            root.clone()
+        };
         let n_axis = Vec3::Z;
         let incidence = 45f32.to_radians();
         let l = Vec3::new(-incidence.sin(), 0.0, incidence.cos());
         let blue = RGBColor(30, 90, 200);
         let red = RGBColor(210, 50, 40);
-        for (area, n) in root.split_evenly((2, 2)).iter().zip([1.0f32, 10.0, 50.0, 200.0]) {
+        for (area, n) in plots.split_evenly((2, 2)).iter().zip([1.0f32, 10.0, 50.0, 200.0]) {
             let mut builder = ChartBuilder::on(area);
             builder.margin(12);
             if labels {
@@ -71,7 +78,7 @@ pub fn lobes() -> Figure {
             chart
                 .draw_series(LineSeries::new(polar(|v| blinn_phong(n_axis, l, v, n)), red.stroke_width(2)))
                 .expect("blinn")
-                .label(format!("Blinn (N.H)^{n}"))
+                .label(format!("Blinn-Phong (N.H)^{n}"))
                 .legend(move |(x, y)| PathElement::new([(x, y), (x + 18, y)], red.stroke_width(2)));
             chart
                 .draw_series(DashedLineSeries::new(
@@ -81,7 +88,7 @@ pub fn lobes() -> Figure {
                     red.stroke_width(2),
                 ))
                 .expect("blinn 4n")
-                .label(format!("Blinn (N.H)^{} (4n)", 4.0 * n))
+                .label(format!("Blinn-Phong (N.H)^{} (4n)", 4.0 * n))
                 .legend(move |(x, y)| PathElement::new([(x, y), (x + 18, y)], red.stroke_width(1)));
             if labels {
                 chart
