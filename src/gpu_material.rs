@@ -23,7 +23,7 @@ use crate::{Lobe, Material, Rgb};
 ///
 /// The type itself needs no feature; `bytemuck` adds `Pod` and `Zeroable`, so that
 /// `bytemuck::bytes_of(&gpu)` gives the 64 bytes to upload. Shaders work in f32, so
-/// there is no f64 twin: convert a `phong::f64::Material` by narrowing it first.
+/// there is no f64 twin: upload the f32 [`Material`].
 ///
 /// ```
 /// use phong::{GpuMaterial, Lobe, Material, Rgb};
@@ -133,5 +133,16 @@ mod tests {
         assert_eq!(bytes.len(), 64);
         assert_eq!(&bytes[16..20], &0.8f32.to_ne_bytes()); // diffuse.r
         assert_eq!(&bytes[28..32], &1u32.to_ne_bytes()); // lobe = Blinn-Phong
+    }
+
+    #[cfg(feature = "bytemuck")]
+    #[test]
+    fn rgb_is_three_packed_channels() {
+        let c: Rgb = bytemuck::cast([0.25f32, 0.5, 1.0]);
+        assert_eq!(c, Rgb::new(0.25, 0.5, 1.0));
+        let colours = [Rgb::new(1.0, 2.0, 3.0), Rgb::new(4.0, 5.0, 6.0)];
+        assert_eq!(bytemuck::cast_slice::<Rgb, f32>(&colours), &[1.0, 2.0, 3.0, 4.0, 5.0, 6.0]);
+        let wide: crate::f64::Rgb = bytemuck::Zeroable::zeroed();
+        assert_eq!(wide, crate::f64::Rgb::BLACK);
     }
 }

@@ -77,11 +77,11 @@ pub fn lambert(mesh: &Mesh, calls: &mut u64) -> Figure {
 /// three directions: where two overlap their colours add (yellow, cyan, magenta).
 pub fn three_lights(mesh: &Mesh, calls: &mut u64) -> Figure {
     let scene = Scene {
-        ambient: Rgb::splat(0.08),
+        ambient: Rgb::splat(0.05),
         lights: vec![
-            Light::directional(Vec3::new(-1.0, 0.9, 1.2), Rgb::new(0.9, 0.05, 0.05)),
-            Light::directional(Vec3::new(1.0, 0.9, 1.2), Rgb::new(0.05, 0.9, 0.05)),
-            Light::directional(Vec3::new(0.0, -1.0, 1.0), Rgb::new(0.05, 0.05, 0.9)),
+            Light::directional(Vec3::new(-1.0, -0.5, 0.5), Rgb::new(1.0, 0.0, 0.0)),
+            Light::directional(Vec3::new(1.0, -0.5, 0.5), Rgb::new(0.0, 1.0, 0.0)),
+            Light::directional(Vec3::new(0.0, 1.0, 0.45), Rgb::new(0.0, 0.0, 1.0)),
         ],
     };
     let white = Rgb::splat(0.8);
