@@ -10,7 +10,7 @@
 #![allow(clippy::needless_range_loop, reason = "lane loops index several arrays in step; that is what vectorises")]
 
 use crate::power::shade_with::n_dot_h_scaled;
-use crate::power::{LANES, PowerKernel};
+use crate::power::{LANES, PowerKernel, mad};
 use crate::{Attenuation, Light, Lighting, Material, Rgb, Source, Spot, Viewer};
 use glam::Vec3;
 
@@ -46,6 +46,8 @@ pub(super) struct Scene<'a> {
     specular: Rgb,
     specular_on: bool,
     phong: bool,
+    /// All lights directional (and prepared), viewer infinite: [`block_uniform`] applies.
+    uniform: bool,
 }
 
 /// `(s, 1/‖s‖)` such that `N·normalize(s) = (N·s')·inv`, rescaled when `‖s‖²` would
@@ -103,6 +105,9 @@ impl<'a> Scene<'a> {
             specular: material.specular(),
             specular_on: material.specular() != Rgb::BLACK && v_defined,
             phong: material.lobe() == crate::Lobe::Phong,
+            uniform: matches!(viewer, Viewer::Infinite(_))
+                && lights.len() <= PREPARED
+                && lights.iter().all(|l| matches!(l.source(), Source::Directional { .. })),
         }
     }
 
@@ -168,27 +173,35 @@ fn unit_lanes(d: &[Lanes; 3]) -> (Lanes, [Lanes; 3]) {
 /// The normal made unit as glam's `normalize` would, `n·(1/‖n‖)`; zero, tiny, huge and
 /// NaN lanes through [`unit_scalar`] (a zero normal stays zero: unlit).
 #[inline(always)]
-fn normalize_lanes(n: &mut [Lanes; 3]) {
+fn normalize_lanes(raw: &[Lanes; 3]) -> [Lanes; 3] {
     let mut inv = [0.0; LANES];
     let mut odd = false;
     for i in 0..LANES {
-        let l2 = n[0][i] * n[0][i] + n[1][i] * n[1][i] + n[2][i] * n[2][i];
+        let l2 = raw[0][i] * raw[0][i] + raw[1][i] * raw[1][i] + raw[2][i] * raw[2][i];
         odd |= !(TINY..f32::INFINITY).contains(&l2);
         inv[i] = 1.0 / crate::math::sqrt(l2);
     }
-    let orig = if odd { Some(*n) } else { None };
-    for c in n.iter_mut() {
+    let mut n = [[0.0; LANES]; 3];
+    for (nc, rc) in n.iter_mut().zip(raw) {
         for i in 0..LANES {
-            c[i] *= inv[i];
+            nc[i] = rc[i] * inv[i];
         }
     }
-    if let Some(o) = orig {
-        for i in 0..LANES {
-            let l2 = o[0][i] * o[0][i] + o[1][i] * o[1][i] + o[2][i] * o[2][i];
-            if !(TINY..f32::INFINITY).contains(&l2) {
-                let (_, v) = unit_scalar(Vec3::new(o[0][i], o[1][i], o[2][i]));
-                (n[0][i], n[1][i], n[2][i]) = (v.x, v.y, v.z);
-            }
+    if odd {
+        fix_normals(raw, &mut n);
+    }
+    n
+}
+
+/// The cold path of [`normalize_lanes`].
+#[cold]
+#[inline(never)]
+fn fix_normals(raw: &[Lanes; 3], n: &mut [Lanes; 3]) {
+    for i in 0..LANES {
+        let v = Vec3::new(raw[0][i], raw[1][i], raw[2][i]);
+        if !(TINY..f32::INFINITY).contains(&v.length_squared()) {
+            let (_, u) = unit_scalar(v);
+            (n[0][i], n[1][i], n[2][i]) = (u.x, u.y, u.z);
         }
     }
 }
@@ -384,14 +397,92 @@ fn block<K: PowerKernel, const FMA: bool>(
     }
 }
 
-/// Loads block `i` of three slices into lane arrays.
+/// [`block`] for scenes whose lights are all directional, with an infinite viewer: `L`,
+/// `V` and `H` are the same for every sample, so the loop over a block is pure
+/// arithmetic on `N` with broadcast constants.
+#[inline(always)]
+fn block_uniform<K: PowerKernel, const FMA: bool>(scene: &Scene<'_>, kernel: &K, n: &[Lanes; 3], out: &mut [Lanes; 3]) {
+    let mut dr = [0.0; LANES];
+    let mut dg = [0.0; LANES];
+    let mut db = [0.0; LANES];
+    let mut sr = [0.0; LANES];
+    let mut sg = [0.0; LANES];
+    let mut sb = [0.0; LANES];
+    let v = match scene.viewer {
+        Viewer::Infinite(v) => v,
+        Viewer::Local(_) => Vec3::ZERO,
+    };
+    for prep in &scene.prepared[..scene.lights.len()] {
+        let Prepared::Directional { l, e, half } = *prep else { continue };
+        let (s, inv) = half.unwrap_or((Vec3::ZERO, 0.0));
+        let mut ndl = [0.0; LANES];
+        let mut base = [0.0; LANES];
+        for i in 0..LANES {
+            let d = n[0][i] * l.x + n[1][i] * l.y + n[2][i] * l.z;
+            ndl[i] = d;
+            base[i] = if scene.phong {
+                let k = 2.0 * d;
+                (n[0][i] * k - l.x) * v.x + (n[1][i] * k - l.y) * v.y + (n[2][i] * k - l.z) * v.z
+            } else {
+                (n[0][i] * s.x + n[1][i] * s.y + n[2][i] * s.z) * inv
+            };
+        }
+        for i in 0..LANES {
+            // No select needed: clamp(N·L) is 0 on the unlit side (adding 0 changes
+            // nothing) and NaN for a NaN N·L, which must show in the result.
+            let d = ndl[i].clamp(0.0, 1.0);
+            dr[i] = mad::<FMA>(e.r, d, dr[i]);
+            dg[i] = mad::<FMA>(e.g, d, dg[i]);
+            db[i] = mad::<FMA>(e.b, d, db[i]);
+        }
+        if scene.specular_on {
+            kernel.pow_block::<FMA>(&mut base);
+            for i in 0..LANES {
+                // The gate: no highlight where N·L ≤ 0 (a NaN N·L passes).
+                let p = if ndl[i] <= 0.0 { 0.0 } else { base[i] };
+                sr[i] = mad::<FMA>(e.r, p, sr[i]);
+                sg[i] = mad::<FMA>(e.g, p, sg[i]);
+                sb[i] = mad::<FMA>(e.b, p, sb[i]);
+            }
+        }
+    }
+    let (a, kd, ks) = (scene.ambient, scene.diffuse, scene.specular);
+    for i in 0..LANES {
+        out[0][i] = a.r + dr[i] * kd.r + sr[i] * ks.r;
+        out[1][i] = a.g + dg[i] * kd.g + sg[i] * ks.g;
+        out[2][i] = a.b + db[i] * kd.b + sb[i] * ks.b;
+    }
+}
+
+/// Loads `len ≤ LANES` samples at `at` into lane arrays (zeros past `len`).
 #[inline(always)]
 fn load(s: Soa3<'_>, at: usize, len: usize) -> [Lanes; 3] {
     let mut a = [[0.0; LANES]; 3];
-    a[0][..len].copy_from_slice(&s.x[at..at + len]);
-    a[1][..len].copy_from_slice(&s.y[at..at + len]);
-    a[2][..len].copy_from_slice(&s.z[at..at + len]);
+    if len == LANES {
+        // Constant-size copies: plain vector loads, no memcpy call.
+        a[0].copy_from_slice(&s.x[at..at + LANES]);
+        a[1].copy_from_slice(&s.y[at..at + LANES]);
+        a[2].copy_from_slice(&s.z[at..at + LANES]);
+    } else {
+        a[0][..len].copy_from_slice(&s.x[at..at + len]);
+        a[1][..len].copy_from_slice(&s.y[at..at + len]);
+        a[2][..len].copy_from_slice(&s.z[at..at + len]);
+    }
     a
+}
+
+/// Stores the first `len ≤ LANES` lanes of `o` at `at`.
+#[inline(always)]
+fn store(out: &mut SoaRgbMut<'_>, o: &[Lanes; 3], at: usize, len: usize) {
+    if len == LANES {
+        out.r[at..at + LANES].copy_from_slice(&o[0]);
+        out.g[at..at + LANES].copy_from_slice(&o[1]);
+        out.b[at..at + LANES].copy_from_slice(&o[2]);
+    } else {
+        out.r[at..at + len].copy_from_slice(&o[0][..len]);
+        out.g[at..at + len].copy_from_slice(&o[1][..len]);
+        out.b[at..at + len].copy_from_slice(&o[2][..len]);
+    }
 }
 
 /// All blocks; the last one padded with zero normals (unlit) and stored partially.
@@ -401,20 +492,21 @@ fn blocks<K: PowerKernel, const FMA: bool>(
     kernel: &K,
     normals: Soa3<'_>,
     positions: Option<Soa3<'_>>,
-    out: SoaRgbMut<'_>,
+    mut out: SoaRgbMut<'_>,
 ) {
     let total = out.r.len();
     let mut at = 0;
     while at < total {
         let len = LANES.min(total - at);
-        let mut n = load(normals, at, len);
-        normalize_lanes(&mut n);
-        let p = positions.map(|p| load(p, at, len));
+        let n = normalize_lanes(&load(normals, at, len));
         let mut o = [[0.0; LANES]; 3];
-        block::<K, FMA>(scene, kernel, &n, p.as_ref(), &mut o);
-        out.r[at..at + len].copy_from_slice(&o[0][..len]);
-        out.g[at..at + len].copy_from_slice(&o[1][..len]);
-        out.b[at..at + len].copy_from_slice(&o[2][..len]);
+        if scene.uniform {
+            block_uniform::<K, FMA>(scene, kernel, &n, &mut o);
+        } else {
+            let p = positions.map(|p| load(p, at, len));
+            block::<K, FMA>(scene, kernel, &n, p.as_ref(), &mut o);
+        }
+        store(&mut out, &o, at, len);
         at += len;
     }
 }

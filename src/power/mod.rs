@@ -164,3 +164,48 @@ pub(crate) fn clamp_unit(x: f32) -> f32 {
 pub(crate) fn sanitize_exponent(n: f32) -> f32 {
     if n > 0.0 { n.min(f32::MAX) } else { 0.0 }
 }
+
+/// `clamp(x, 0, 1)^n` for every element of `xs`, in place, with `kernel`: the kernel's
+/// block code run over a slice, vectorised and dispatched on the CPU like
+/// [`batch`](crate::batch) (AVX-512, AVX2+FMA or baseline).
+///
+/// ```
+/// use phong::power::{pow_slice, Integer};
+/// let mut xs = [0.5, 1.0, 0.0, 2.0, 0.25];
+/// pow_slice(&Integer::new(2.0).unwrap(), &mut xs);
+/// assert_eq!(xs, [0.25, 1.0, 0.0, 1.0, 0.0625]);
+/// ```
+pub fn pow_slice<K: PowerKernel>(kernel: &K, xs: &mut [f32]) {
+    pow_slice_dispatch(kernel, xs);
+}
+
+#[multiversion::multiversion(targets(
+    "x86_64+avx512f+avx512vl+avx512dq+avx512bw+avx2+fma+bmi1+bmi2+lzcnt+popcnt",
+    "x86_64+avx2+fma+bmi1+bmi2+lzcnt+popcnt",
+    "aarch64+neon",
+))]
+fn pow_slice_dispatch<K: PowerKernel>(kernel: &K, xs: &mut [f32]) {
+    if multiversion::target::target_cfg_f!(target_feature = "fma") {
+        pow_slice_blocks::<K, true>(kernel, xs);
+    } else {
+        pow_slice_blocks::<K, false>(kernel, xs);
+    }
+}
+
+#[inline(always)]
+fn pow_slice_blocks<K: PowerKernel, const FMA: bool>(kernel: &K, xs: &mut [f32]) {
+    let mut chunks = xs.chunks_exact_mut(LANES);
+    for c in &mut chunks {
+        let mut b = [0.0; LANES];
+        b.copy_from_slice(c);
+        kernel.pow_block::<FMA>(&mut b);
+        c.copy_from_slice(&b);
+    }
+    let rest = chunks.into_remainder();
+    if !rest.is_empty() {
+        let mut b = [0.0; LANES];
+        b[..rest.len()].copy_from_slice(rest);
+        kernel.pow_block::<FMA>(&mut b);
+        rest.copy_from_slice(&b[..rest.len()]);
+    }
+}

@@ -157,7 +157,7 @@ impl PowerKernel for Kernel {
             Kernel::SphericalGaussian(k) => k.name(),
         }
     }
-    #[inline]
+    #[inline(always)]
     fn pow_block<const FMA: bool>(&self, xs: &mut [f32; LANES]) {
         match self {
             Kernel::Exact(k) => k.pow_block::<FMA>(xs),

@@ -1,0 +1,454 @@
+//! Speed against accuracy, measured on this machine: the power kernels' chart and the batch
+//! ratio table.
+//!
+//! `cargo run --release --example tradeoff` writes
+//! - `docs/img/tradeoff-kernels.svg` and `.csv`: worst relative error (log) against
+//!   nanoseconds per sample, one point per kernel and exponent;
+//! - `docs/img/batch-default.csv` (or `batch-native.csv` when built with
+//!   `-C target-cpu=native`): the batch path next to the naive Rust loop, the C peer and
+//!   the memory floor, as medians of ratios measured side by side in one run.
+//!
+//! Options: `--quick` (fewer rounds and a sparser accuracy sweep), `--batch-only`,
+//! `--no-stream` (skip the 64 M-sample streaming run). Progress goes to stderr.
+//!
+//! The second chart, `docs/img/tradeoff-shading.svg` (flat / Gouraud / Phong shading and
+//! the chooser on a tessellated sphere), needs the shading-schemes module (`phong::shading`,
+//! issue 3); see `shading_chart` below for the hook.
+
+#[path = "../benches/common/scenario.rs"]
+mod scenario;
+
+use phong::batch::{Soa3, SoaRgbMut};
+use phong::power::{Kernel, PowerKernel, Precision, pow_slice};
+use phong::{Lighting, Rgb};
+use plotters::prelude::*;
+use scenario::{AMBIENT, Peer, TILE, VIEWER};
+use std::fmt::Write as _;
+use std::hint::black_box;
+use std::time::{Duration, Instant};
+
+const EXPONENTS: [f32; 8] = [0.5, 1.0, 5.0, 10.0, 50.0, 128.0, 500.0, 1000.0];
+const FLOOR: f64 = 1.0 / 16384.0;
+
+struct Opts {
+    quick: bool,
+    batch_only: bool,
+    stream: bool,
+}
+
+fn machine() -> String {
+    let cpu = std::fs::read_to_string("/proc/cpuinfo")
+        .ok()
+        .and_then(|s| {
+            s.lines().find(|l| l.starts_with("model name")).map(|l| l.split(':').nth(1).unwrap_or("").trim().to_owned())
+        })
+        .unwrap_or_else(|| "unknown CPU".into());
+    let cores = std::thread::available_parallelism().map_or(0, |n| n.get());
+    #[cfg(target_arch = "x86_64")]
+    let simd = if std::arch::is_x86_feature_detected!("avx512f") {
+        "AVX-512"
+    } else if std::arch::is_x86_feature_detected!("avx2") {
+        "AVX2"
+    } else {
+        "SSE2"
+    };
+    #[cfg(not(target_arch = "x86_64"))]
+    let simd = "";
+    format!("{cpu}, {simd}, {cores} cores ({})", build())
+}
+
+fn build() -> &'static str {
+    if cfg!(target_feature = "avx512f") { "target-cpu=native" } else { "default build" }
+}
+
+fn rustc() -> String {
+    std::process::Command::new("rustc")
+        .arg("-V")
+        .output()
+        .ok()
+        .and_then(|o| String::from_utf8(o.stdout).ok())
+        .map_or_else(|| "rustc".into(), |s| s.trim().to_owned())
+}
+
+/// Every f32 in [1 − 2⁻¹¹, 1], a uniform sweep of [0, 1] and a geometric one to 2⁻⁴⁰.
+fn sweep(quick: bool) -> Vec<f32> {
+    let mut xs = Vec::new();
+    let lo = (1.0_f32 - 1.0 / 2048.0).to_bits();
+    xs.extend((lo..=1.0_f32.to_bits()).map(f32::from_bits));
+    let m = if quick { 1 << 18 } else { 1 << 22 };
+    xs.extend((0..=m).map(|i| i as f32 / m as f32));
+    xs.extend((0..=40 * 256).map(|k| (-(k as f32) / 256.0).exp2()));
+    xs
+}
+
+fn ulp(r: f64) -> f64 {
+    let r = r.max(f64::from(f32::MIN_POSITIVE));
+    2f64.powi(r.log2().floor() as i32 - 23)
+}
+
+#[derive(Clone, Copy, Default)]
+struct Worst {
+    rel: f64,
+    rel_at: f32,
+    ulps: f64,
+    ulps_at: f32,
+}
+
+fn accuracy(k: &Kernel, xs: &[f32], reference: &[f64]) -> Worst {
+    let mut got = xs.to_vec();
+    pow_slice(k, &mut got);
+    let mut w = Worst::default();
+    for ((&x, &g), &r) in xs.iter().zip(&got).zip(reference) {
+        let d = (f64::from(g) - r).abs();
+        let rel = d / r.max(FLOOR);
+        let u = d / ulp(r);
+        if rel > w.rel {
+            (w.rel, w.rel_at) = (rel, x);
+        }
+        if u > w.ulps {
+            (w.ulps, w.ulps_at) = (u, x);
+        }
+    }
+    w
+}
+
+/// Runs every candidate once per round, interleaved; returns per-candidate ns/sample per round.
+fn rounds(
+    names: &[String],
+    runs: &mut [Box<dyn FnMut() -> Duration + '_>],
+    samples: usize,
+    n_rounds: usize,
+) -> Vec<Vec<f64>> {
+    let mut t = vec![Vec::new(); runs.len()];
+    for r in 0..n_rounds {
+        for (i, run) in runs.iter_mut().enumerate() {
+            let d = run();
+            t[i].push(d.as_secs_f64() * 1e9 / samples as f64);
+        }
+        eprint!("\r  round {}/{n_rounds}", r + 1);
+    }
+    eprintln!();
+    let _ = names;
+    t
+}
+
+fn median(v: &[f64]) -> f64 {
+    let mut v = v.to_vec();
+    v.sort_by(f64::total_cmp);
+    v[v.len() / 2]
+}
+
+/// Times `reps` calls of `f` over `samples` samples.
+fn timed(reps: u32, mut f: impl FnMut()) -> Duration {
+    let t = Instant::now();
+    for _ in 0..reps {
+        f();
+    }
+    t.elapsed()
+}
+
+fn kernels_chart(opts: &Opts) -> std::io::Result<()> {
+    eprintln!("accuracy sweep and kernel timing ({})...", if opts.quick { "quick" } else { "full" });
+    let xs = sweep(opts.quick);
+    // Bases for timing: the tile's N·H values (what the batch feeds the kernel).
+    let n = scenario::normals(TILE);
+    let h = (glam::Vec3::ONE.normalize() + glam::Vec3::Z).normalize();
+    let bases: Vec<f32> =
+        (0..TILE).map(|i| glam::Vec3::new(n[0][i], n[1][i], n[2][i]).normalize().dot(h).clamp(0.0, 1.0)).collect();
+    let mut csv = String::from("kernel,n,ns_per_sample,worst_relative,relative_at_x,worst_ulps,ulps_at_x\n");
+    let mut points: Vec<(String, f32, f64, f64)> = Vec::new();
+    let n_rounds = if opts.quick { 5 } else { 15 };
+    for &e in &EXPONENTS {
+        let reference: Vec<f64> = xs.iter().map(|&x| f64::from(x).powf(f64::from(e))).collect();
+        let ks: Vec<Kernel> = Kernel::every(e).collect();
+        let names: Vec<String> = ks.iter().map(|k| k.name().to_owned()).collect();
+        let mut bufs: Vec<Vec<f32>> = ks.iter().map(|_| bases.clone()).collect();
+        let mut runs: Vec<Box<dyn FnMut() -> Duration + '_>> = Vec::new();
+        for (k, buf) in ks.iter().zip(bufs.iter_mut()) {
+            let reps = if matches!(k, Kernel::Exact(_)) { 20 } else { 200 };
+            let src = &bases;
+            runs.push(Box::new(move || {
+                let d = timed(reps, || {
+                    buf.copy_from_slice(src);
+                    pow_slice(k, black_box(buf));
+                });
+                d / reps
+            }));
+        }
+        eprintln!(" n = {e}:");
+        let t = rounds(&names, &mut runs, TILE, n_rounds);
+        drop(runs);
+        for (i, k) in ks.iter().enumerate() {
+            let w = accuracy(k, &xs, &reference);
+            let ns = median(&t[i]);
+            writeln!(csv, "{},{e},{ns:.4},{:.4e},{:.9},{:.4e},{:.9e}", k.name(), w.rel, w.rel_at, w.ulps, w.ulps_at)
+                .unwrap();
+            println!(
+                "{:>18} n = {e:>6}: {ns:7.3} ns/sample, worst rel {:.3e} at x = {:.8}, {:.3e} ulp at x = {:.8e}",
+                k.name(),
+                w.rel,
+                w.rel_at,
+                w.ulps,
+                w.ulps_at
+            );
+            points.push((k.name().to_owned(), e, ns, w.rel));
+        }
+    }
+    std::fs::create_dir_all("docs/img")?;
+    std::fs::write("docs/img/tradeoff-kernels.csv", &csv)?;
+    draw_kernels(&points).map_err(|e| std::io::Error::other(e.to_string()))?;
+    eprintln!("wrote docs/img/tradeoff-kernels.svg and .csv");
+    Ok(())
+}
+
+fn draw_kernels(points: &[(String, f32, f64, f64)]) -> Result<(), Box<dyn std::error::Error>> {
+    let root = SVGBackend::new("docs/img/tradeoff-kernels.svg", (1000, 700)).into_drawing_area();
+    root.fill(&WHITE)?;
+    let xmax = points.iter().map(|p| p.2).fold(0.0, f64::max) * 1.5;
+    let xmin = points.iter().map(|p| p.2).fold(f64::INFINITY, f64::min) / 1.5;
+    let mut chart = ChartBuilder::on(&root)
+        .caption(format!("Specular power kernels: error vs cost — {}", machine()), ("sans-serif", 16))
+        .margin(15)
+        .x_label_area_size(45)
+        .y_label_area_size(70)
+        .build_cartesian_2d((xmin..xmax).log_scale(), (1e-9f64..1e4f64).log_scale())?;
+    chart
+        .configure_mesh()
+        .x_desc("ns per sample (x^n over a 4096-sample tile of N·H, median of interleaved rounds)")
+        .y_desc("worst relative error vs f64 (floor 2^-14; 0 shown at 1e-9)")
+        .draw()?;
+    let names: Vec<&str> = {
+        let mut v: Vec<&str> = points.iter().map(|p| p.0.as_str()).collect();
+        v.dedup();
+        let mut seen = Vec::new();
+        for n in v {
+            if !seen.contains(&n) {
+                seen.push(n);
+            }
+        }
+        seen
+    };
+    for (i, name) in names.iter().enumerate() {
+        let color = Palette99::pick(i).to_rgba();
+        let pts: Vec<(f64, f64, f32)> =
+            points.iter().filter(|p| p.0 == *name).map(|p| (p.2, p.3.max(1e-9), p.1)).collect();
+        chart
+            .draw_series(pts.iter().map(|&(x, y, _)| Circle::new((x, y), 5, color.filled())))?
+            .label(*name)
+            .legend(move |(x, y)| Circle::new((x, y), 5, color.filled()));
+        chart.draw_series(
+            pts.iter()
+                .map(|&(x, y, n)| Text::new(format!("{n}"), (x, y), ("sans-serif", 10).into_font().color(&color))),
+        )?;
+    }
+    // The tiers, as horizontal lines.
+    for p in [Precision::Srgb8, Precision::Hdr10, Precision::F16] {
+        let t = f64::from(p.tolerance());
+        chart
+            .draw_series(LineSeries::new([(xmin, t), (xmax, t)], BLACK.mix(0.4).stroke_width(1)))?
+            .label(format!("{p:?} tolerance {t:e}"))
+            .legend(move |(x, y)| PathElement::new([(x - 8, y), (x + 8, y)], BLACK.mix(0.4)));
+    }
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(0.9))
+        .border_style(BLACK)
+        .position(SeriesLabelPosition::UpperRight)
+        .draw()?;
+    root.present()?;
+    Ok(())
+}
+
+fn batch_table(opts: &Opts) -> std::io::Result<()> {
+    let shininess = 50.0;
+    let n = scenario::normals(TILE);
+    let mut out = [vec![0.0; TILE], vec![0.0; TILE], vec![0.0; TILE]];
+    let m = scenario::material(shininess);
+    let one = scenario::lights(1);
+    let reps = 400;
+    let mut peer = Peer::start(TILE, shininess);
+    let tiers: Vec<(String, Kernel)> = Precision::ALL
+        .iter()
+        .map(|p| (format!("batch {p:?} ({})", p.kernel(shininess).name()), p.kernel(shininess)))
+        .collect();
+    let extra: Vec<(String, Kernel)> = Kernel::every(shininess)
+        .filter(|k| !tiers.iter().any(|t| t.1.name() == k.name()))
+        .map(|k| (format!("batch kernel {}", k.name()), k))
+        .collect();
+    let light_sets: Vec<Vec<phong::Light>> = [2usize, 4, 8, 16].iter().map(|&c| scenario::lights(c)).collect();
+    let mut names: Vec<String> = vec!["naive Rust scalar powf".into()];
+    if peer.is_some() {
+        names.push("C peer (gcc+libmvec)".into());
+    }
+    names.push("scalar Lighting::shade loop".into());
+    let mut runs: Vec<Box<dyn FnMut() -> Duration + '_>> = Vec::new();
+    {
+        let n = &n;
+        let out = std::cell::RefCell::new(&mut out);
+        let out = &out;
+        runs.push(Box::new(move || {
+            timed(reps, || scenario::naive_scalar(black_box(n), &mut out.borrow_mut(), shininess))
+        }));
+        if let Some(p) = peer.as_mut() {
+            runs.push(Box::new(move || p.time(u64::from(reps))));
+        }
+        let scene1 = Lighting::new(AMBIENT, &one, VIEWER);
+        let m = &m;
+        runs.push(Box::new(move || {
+            timed(reps, || {
+                let mut o = out.borrow_mut();
+                for i in 0..TILE {
+                    let nn = glam::Vec3::new(n[0][i], n[1][i], n[2][i]).normalize();
+                    let c: Rgb = scene1.shade(m, glam::Vec3::ZERO, nn);
+                    (o[0][i], o[1][i], o[2][i]) = (c.r, c.g, c.b);
+                }
+                black_box(&o);
+            })
+        }));
+        for (name, k) in tiers.iter().chain(&extra) {
+            names.push(name.clone());
+            runs.push(batch_run(Lighting::new(AMBIENT, &one, VIEWER), *k, m, n, out, reps));
+        }
+        for ls in &light_sets {
+            names.push(format!("batch Srgb8, {} lights", ls.len()));
+            runs.push(batch_run(
+                Lighting::new(AMBIENT, ls, VIEWER),
+                Precision::Srgb8.kernel(shininess),
+                m,
+                n,
+                out,
+                reps,
+            ));
+        }
+        eprintln!("batch table: 4096-sample tile, 1 directional light, infinite viewer, Blinn-Phong, n = 50...");
+        let t = rounds(&names, &mut runs, TILE, if opts.quick { 7 } else { 21 });
+        drop(runs);
+        report(&names, &t, peer.is_some(), "tile")?;
+    }
+    drop(peer);
+    if opts.stream {
+        stream_table(opts)?;
+    }
+    Ok(())
+}
+
+type Out<'a> = std::cell::RefCell<&'a mut [Vec<f32>; 3]>;
+
+/// One timed candidate: `reps` batch calls over the tile.
+fn batch_run<'a>(
+    scene: Lighting<'a>,
+    k: Kernel,
+    m: &'a phong::Material,
+    n: &'a [Vec<f32>; 3],
+    out: &'a Out<'a>,
+    reps: u32,
+) -> Box<dyn FnMut() -> Duration + 'a> {
+    Box::new(move || {
+        timed(reps, || {
+            let mut o = out.borrow_mut();
+            let [r, g, b] = &mut **o;
+            phong::batch::shade_kernel(
+                &scene,
+                m,
+                &k,
+                Soa3 { x: &n[0], y: &n[1], z: &n[2] },
+                None,
+                SoaRgbMut { r, g, b },
+            )
+            .unwrap();
+            black_box(&o);
+        })
+    })
+}
+
+fn report(names: &[String], t: &[Vec<f64>], have_peer: bool, what: &str) -> std::io::Result<()> {
+    let naive = &t[0];
+    let peer = if have_peer { Some(&t[1]) } else { None };
+    let ratio_med = |a: &[f64], b: &[f64]| median(&a.iter().zip(b).map(|(x, y)| x / y).collect::<Vec<_>>());
+    let mut csv = String::from("case,ns_per_sample,speedup_vs_naive_rust,speedup_vs_c_peer\n");
+    println!("\n{what}: {} | {} | C peer: {} {}", machine(), rustc(), Peer::compiler(), scenario::PEER_FLAGS.join(" "));
+    println!("| case | ns/sample (median) | × naive Rust | × C peer |\n|---|---:|---:|---:|");
+    for (i, name) in names.iter().enumerate() {
+        let ns = median(&t[i]);
+        let vs_naive = ratio_med(naive, &t[i]);
+        let vs_peer = peer.map_or(f64::NAN, |p| ratio_med(p, &t[i]));
+        println!("| {name} | {ns:.3} | {vs_naive:.2} | {vs_peer:.2} |");
+        writeln!(csv, "{name},{ns:.4},{vs_naive:.3},{vs_peer:.3}").unwrap();
+    }
+    let file =
+        format!("docs/img/batch-{}-{what}.csv", if cfg!(target_feature = "avx512f") { "native" } else { "default" });
+    std::fs::create_dir_all("docs/img")?;
+    std::fs::write(&file, csv)?;
+    eprintln!("wrote {file}");
+    Ok(())
+}
+
+fn stream_table(opts: &Opts) -> std::io::Result<()> {
+    let count = if opts.quick { 1 << 24 } else { 1 << 26 };
+    eprintln!("streaming {count} samples (allocating {} MB)...", (count * 24) >> 20);
+    let shininess = 50.0;
+    let n = scenario::normals(count);
+    let mut out = [vec![0.0; count], vec![0.0; count], vec![0.0; count]];
+    let m = scenario::material(shininess);
+    let one = scenario::lights(1);
+    let scene = Lighting::new(AMBIENT, &one, VIEWER);
+    let k = Precision::Srgb8.kernel(shininess);
+    let out = std::cell::RefCell::new(&mut out);
+    let names = vec!["memory floor (copy 3 → 3 floats)".to_owned(), format!("batch Srgb8 ({})", k.name())];
+    let mut runs: Vec<Box<dyn FnMut() -> Duration + '_>> = vec![
+        Box::new(|| timed(1, || scenario::stream_floor(black_box(&n), &mut out.borrow_mut()))),
+        Box::new(|| {
+            timed(1, || {
+                let mut o = out.borrow_mut();
+                let [r, g, b] = &mut **o;
+                phong::batch::shade_kernel(
+                    &scene,
+                    &m,
+                    &k,
+                    Soa3 { x: &n[0], y: &n[1], z: &n[2] },
+                    None,
+                    SoaRgbMut { r, g, b },
+                )
+                .unwrap();
+            })
+        }),
+    ];
+    let t = rounds(&names, &mut runs, count, if opts.quick { 3 } else { 7 });
+    drop(runs);
+    let floor = median(&t[0]);
+    let ours = median(&t[1]);
+    let ratio = median(&t[1].iter().zip(&t[0]).map(|(a, b)| a / b).collect::<Vec<_>>());
+    println!(
+        "\nstreaming {count} samples: memory floor {floor:.3} ns/sample, batch {ours:.3} ns/sample, batch / floor = {ratio:.2}"
+    );
+    let file =
+        format!("docs/img/batch-{}-stream.csv", if cfg!(target_feature = "avx512f") { "native" } else { "default" });
+    std::fs::write(
+        &file,
+        format!("case,ns_per_sample\nmemory floor,{floor:.4}\nbatch Srgb8,{ours:.4}\nratio,{ratio:.3}\n"),
+    )?;
+    Ok(())
+}
+
+/// Hook for the second chart: per-pixel error against cost for flat, Gouraud and Phong
+/// shading and the chooser on a sphere at several tessellations. It needs
+/// `phong::shading::{Triangle, Flat, Gouraud, PhongShading, Scheme}` from the shading
+/// schemes issue, which this branch does not have yet.
+fn shading_chart() {
+    eprintln!("docs/img/tradeoff-shading.svg: skipped (needs phong::shading from the shading-schemes issue)");
+}
+
+fn main() -> std::io::Result<()> {
+    let args: Vec<String> = std::env::args().collect();
+    let opts = Opts {
+        quick: args.iter().any(|a| a == "--quick"),
+        batch_only: args.iter().any(|a| a == "--batch-only"),
+        stream: !args.iter().any(|a| a == "--no-stream"),
+    };
+    eprintln!("machine: {} | {}", machine(), rustc());
+    if !opts.batch_only {
+        kernels_chart(&opts)?;
+        shading_chart();
+    }
+    batch_table(&opts)
+}
