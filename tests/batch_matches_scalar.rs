@@ -149,7 +149,9 @@ fn edge_samples_zero_nan_and_mirror() {
     assert_eq!(k.name(), "integer");
     assert_eq!(r[0], 0.25, "zero normal");
     assert!(r[1].is_nan(), "NaN normal gave {}", r[1]);
-    assert!((r[2] - 1.15).abs() < 1e-6, "mirror: {}", r[2]);
+    // The batch's 1/‖N‖ is good to a few ulp, which x^50 turns into ≈ 50·4·6e-8 = 1.2e-5
+    // relative on the 0.5 highlight.
+    assert!((r[2] - 1.15).abs() < 1e-5, "mirror: {}", r[2]);
     assert_eq!(r[3], 0.25, "facing away");
 }
 

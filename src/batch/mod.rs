@@ -20,12 +20,14 @@
 //! features enabled at compile time are used. See `docs/performance.md` for measurements.
 //!
 //! # Agreement with the scalar path
-//! Each sample equals `lighting.shade_with(kernel, material, p, n̂)` with
-//! `n̂ = n·(1/‖n‖)`, up to rounding in the half vector and the use of FMA: when `L` and `V`
-//! are the same for all samples (directional light, infinite viewer) `H` is normalised once
-//! per light and `N·H` taken directly, which differs from the scalar `N·(L+V)/‖L+V‖` by a
-//! few ulps of the base; `x^n` amplifies that by `n`. `tests/batch_matches_scalar.rs`
-//! checks the difference stays within the kernel's error plus `n·2⁻²¹` relative.
+//! Each sample equals `lighting.shade_with(kernel, material, p, n/‖n‖)` up to rounding:
+//! `1/‖n‖` comes from a bit-level guess and three Newton steps (a few ulp, much cheaper
+//! than `sqrt` and a division); when `L` and `V` are the same for all samples (directional
+//! lights, infinite viewer) `N·H` is `(N·(L+V))·(1/‖L+V‖)` with the reciprocal taken once
+//! per light; sums use FMA where the CPU has it. Each of these moves the lobe's base by a
+//! few ulp, which `x^n` amplifies by `n`. `tests/batch_matches_scalar.rs` checks that the
+//! difference stays within twice the kernel's stated error plus `(n + 1)·2⁻²⁰` (relative to
+//! the light's energy).
 
 mod simd;
 

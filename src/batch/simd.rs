@@ -170,16 +170,30 @@ fn unit_lanes(d: &[Lanes; 3]) -> (Lanes, [Lanes; 3]) {
     (len, u)
 }
 
-/// The normal made unit as glam's `normalize` would, `n·(1/‖n‖)`; zero, tiny, huge and
-/// NaN lanes through [`unit_scalar`] (a zero normal stays zero: unlit).
+/// `1/√x` for normal positive `x`: the classic bit-level first guess (≤ 3.4e-2 relative)
+/// and three Newton steps `y ← y·(3/2 − x/2·y²)`, each about squaring the relative error
+/// (1.8e-3, 4.6e-6, then f32 rounding), so the result is within a few ulp — cheaper than
+/// a `sqrt` and a division, which are the slowest vector instructions.
 #[inline(always)]
-fn normalize_lanes(raw: &[Lanes; 3]) -> [Lanes; 3] {
+fn rsqrt<const FMA: bool>(x: f32) -> f32 {
+    let h = 0.5 * x;
+    let mut y = f32::from_bits(0x5f37_5a86_u32.wrapping_sub(x.to_bits() >> 1));
+    y *= mad::<FMA>(-h * y, y, 1.5);
+    y *= mad::<FMA>(-h * y, y, 1.5);
+    y *= mad::<FMA>(-h * y, y, 1.5);
+    y
+}
+
+/// The normal made unit, `n·(1/‖n‖)` with `1/‖n‖` from [`rsqrt`] (≈ 2 ulp); zero, tiny,
+/// huge and NaN lanes through the exact [`unit_scalar`] (a zero normal stays zero: unlit).
+#[inline(always)]
+fn normalize_lanes<const FMA: bool>(raw: &[Lanes; 3]) -> [Lanes; 3] {
     let mut inv = [0.0; LANES];
     let mut odd = false;
     for i in 0..LANES {
         let l2 = raw[0][i] * raw[0][i] + raw[1][i] * raw[1][i] + raw[2][i] * raw[2][i];
         odd |= !(TINY..f32::INFINITY).contains(&l2);
-        inv[i] = 1.0 / crate::math::sqrt(l2);
+        inv[i] = rsqrt::<FMA>(l2);
     }
     let mut n = [[0.0; LANES]; 3];
     for (nc, rc) in n.iter_mut().zip(raw) {
@@ -498,7 +512,7 @@ fn blocks<K: PowerKernel, const FMA: bool>(
     let mut at = 0;
     while at < total {
         let len = LANES.min(total - at);
-        let n = normalize_lanes(&load(normals, at, len));
+        let n = normalize_lanes::<FMA>(&load(normals, at, len));
         let mut o = [[0.0; LANES]; 3];
         if scene.uniform {
             block_uniform::<K, FMA>(scene, kernel, &n, &mut o);
