@@ -321,7 +321,7 @@ fn batch_table(opts: &Opts) -> std::io::Result<()> {
             ));
         }
         eprintln!("batch table: 4096-sample tile, 1 directional light, infinite viewer, Blinn-Phong, n = 50...");
-        let t = rounds(&names, &mut runs, TILE, if opts.quick { 7 } else { 21 });
+        let t = rounds(&names, &mut runs, TILE * reps as usize, if opts.quick { 7 } else { 21 });
         drop(runs);
         report(&names, &t, peer.is_some(), "tile")?;
     }

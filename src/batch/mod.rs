@@ -139,8 +139,7 @@ impl core::fmt::Display for BatchError {
     }
 }
 
-#[cfg(feature = "std")]
-impl std::error::Error for BatchError {}
+impl core::error::Error for BatchError {}
 
 /// Shades every sample with the power computed by `kernel` (built for the material's
 /// exponent: its exponent replaces `material.shininess()`).
@@ -209,7 +208,8 @@ pub fn shade<K: PowerKernel>(
 /// let k = shade_at(&scene, &m, Precision::Srgb8, Soa3 { x: &x, y: &y, z: &z }, None,
 ///     SoaRgbMut { r: &mut r, g: &mut g, b: &mut b })?;
 /// assert_eq!(k.name(), "integer");
-/// assert_eq!(r[0], 1.0); // H = N: 1^50
+/// // H = N: 1^50 = 1, up to the batch's few-ulp 1/‖N‖ raised to the 50th power.
+/// assert!((r[0] - 1.0).abs() < 1e-5);
 /// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
 pub fn shade_at(

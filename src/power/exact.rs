@@ -6,8 +6,8 @@ use crate::math;
 /// `clamp(x, 0, 1)^n` by the backend's `powf` (std or libm): the default and the reference.
 ///
 /// Formula: `x^n = powf(x, n)`, with `0^0 = 1` (IEEE `pow`). Error: ≤ 1 ulp (measured
-/// worst over the sweep of the [module docs](super): 0.5 ulp with std on x86-64 glibc;
-/// libm's `powf` may differ from std's by an ulp). Behaviour: `x` clamped, `n = 0 → 1`,
+/// worst over the sweep of the [module docs](super): 0.54 ulp at `n = 1000`, `x ≈ 0.94472`,
+/// with std on x86-64 glibc; libm's `powf` may differ from std's by an ulp). Behaviour: `x` clamped, `n = 0 → 1`,
 /// huge `n` → 0 below 1 and 1 at 1. Not vectorised: the batch path calls `powf` per lane.
 ///
 /// ```

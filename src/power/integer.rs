@@ -20,9 +20,10 @@ fn integer_exponent(n: f32) -> Option<u32> {
 
 /// `clamp(x, 0, 1)^n` by repeated squaring in f32, for integer `n ∈ [0, 2²⁴]`.
 ///
-/// Reference: the f64 `x^n`. Measured worst error: relative ≈ 0.6·`n`·2⁻²⁴ (e.g. 3.4e-5 at
-/// `n = 1000`, `x` near 1), below the 8-bit, 10-bit and f16 tolerances for
-/// `n ≤ 4000`; ulp error ≈ 0.6·`n` (so the f32 reference tier only for `n ≤ 6`). Exact for
+/// Reference: the f64 `x^n`. Measured worst error: relative ≈ 0.5·`n`·2⁻²⁴ (2.8e-5 at
+/// `n = 1000`, `x ≈ 0.995948`; 2.1e-6 at `n = 50`), stated as `n`·6e-8, so below the 8-bit,
+/// 10-bit and f16 tolerances up to `n ≈ 4000`; ulp error ≈ 0.54·`n` (541 at `n = 1000`;
+/// stated as `n`), so the f32 reference tier only for `n ≤ 4`. Exact for
 /// `n ≤ 2` up to one rounding. `x = 0 → 0` (`n ≥ 1`), `x ≥ 1 → 1`, `n = 0 → 1`; huge `n`
 /// underflows smoothly to 0 (results below `2⁻¹²⁶` go through subnormals). Cheapest kernel
 /// for integer `n`: `⌊log2 n⌋ + popcount(n) − 1` multiplications.
@@ -86,8 +87,8 @@ impl PowerKernel for Integer {
 /// `clamp(x, 0, 1)^n` by repeated squaring in f64, rounded once to f32, for integer
 /// `n ∈ [0, 2²⁴]`: the [`Precision::F32Reference`](super::Precision) kernel for integer `n`.
 ///
-/// Reference: the f64 `x^n`. Measured worst error: 0.50 ulp for every `n` tested (the f64
-/// products are good to `n·2⁻⁵³`), subnormal results included. Edge behaviour as
+/// Reference: the f64 `x^n`. Measured worst error: 0.50 ulp for every `n` tested
+/// (relative 6.0e-8; the f64 products are good to `n·2⁻⁵³`), subnormal results included. Edge behaviour as
 /// [`Integer`]. About twice [`Integer`]'s work (8 f64 lanes per AVX-512 register) and still
 /// far cheaper than a `powf`.
 ///

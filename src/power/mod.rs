@@ -12,15 +12,15 @@
 //!
 //! | kernel | computes | worst relative error ¹ | use |
 //! |---|---|---|---|
-//! | [`Exact`] | `powf` (std or libm) | ≤ 1 ulp | the default and the reference |
-//! | [`IntegerWide`] | repeated squaring in f64, integer `n` | ≤ 1 ulp | f32 reference, integer `n` |
-//! | [`Integer`] | repeated squaring in f32, integer `n` | ≈ `n`·2⁻²⁴ | cheapest for integer `n` |
-//! | [`PolyWide`] | `exp2(n·log2 x)`, f64 polynomials | ≤ 1 ulp | f32 reference, any `n` |
-//! | [`PolyFine`] | `exp2(n·log2 x)`, degree 6 / 5 | 8.6e-5 | f16, 10-bit |
-//! | [`PolyFast`] | `exp2(n·log2 x)`, degree 5 / 3 | 7.6e-4 | 8-bit and 10-bit |
-//! | [`Table`] | 256-interval table, linear interpolation (Mesa) | up to ~1 | comparison only |
-//! | [`Schlick`] | `x / (n − n·x + x)` | up to ~1 | lobe substitute, comparison only |
-//! | [`SphericalGaussian`] | `exp(n·(x − 1))` | up to ~1 | lobe substitute, comparison only |
+//! | [`Exact`] | `powf` (std or libm) | 0.54 ulp (6.1e-8) | the default and the reference |
+//! | [`IntegerWide`] | repeated squaring in f64, integer `n` | 0.50 ulp (6.0e-8) | f32 reference, integer `n` |
+//! | [`Integer`] | repeated squaring in f32, integer `n` | ≈ 0.5·`n`·2⁻²⁴ (2.8e-5 at 1000) | cheapest for integer `n` |
+//! | [`PolyWide`] | `exp2(n·log2 x)`, f64 polynomials | 0.63 ulp (6.0e-8) | f32 reference, any `n` |
+//! | [`PolyFine`] | `exp2(n·log2 x)`, degree 6 / 5 | 5.3e-5 | f16, 10-bit |
+//! | [`PolyFast`] | `exp2(n·log2 x)`, degree 5 / 3 | 5.5e-4 | 8-bit and 10-bit |
+//! | [`Table`] | 256-interval table, linear interpolation (Mesa) | 1.8e-3 (n = 5) … 4.0 (n = 1000) | comparison only |
+//! | [`Schlick`] | `x / (n − n·x + x)` | 5.3e2 … 1.5e3 | lobe substitute, comparison only |
+//! | [`SphericalGaussian`] | `exp(n·(x − 1))` | 9.9e3 (n = ½) … 4.8e-2 (n = 1000) | lobe substitute, comparison only |
 //!
 //! ¹ Measured against an f64 reference over every f32 in `[1 − 2⁻¹¹, 1]` plus a dense sweep
 //! of `[0, 1]`, for `n` in {0.5, 1, 5, 10, 50, 128, 500, 1000}; see each type and

@@ -107,8 +107,9 @@ fn pow_f32<const FMA: bool, const L: usize, const E: usize>(x: f32, n: f32, lp: 
 /// `x^n ≈ exp2(n·log2 x)`, `log2` of degree 5 and `exp2` of degree 3: the cheap level.
 ///
 /// Reference: the f64 `x^n`. Measured worst relative error (floor `2⁻¹⁴`, see the
-/// [module docs](super)): 7.6e-4, at `n = 1000`, `x ≈ 0.99035` (where `x^n ≈ 2⁻¹⁴`); at the
-/// peak (`x` near 1) about 2e-4 for every `n`. Meets [`Precision::Srgb8`](super::Precision)
+/// [module docs](super)): 5.5e-4, at `n = 128`, `x ≈ 0.930433` (where `x^n ≈ 10⁻⁴`, near
+/// the floor, `|n·log2 x|` largest); at the peak (`x` near 1) about 2e-4 for every `n`
+/// (the degree-3 `exp2`); 2.0e-4 at `n = ½`. Meets [`Precision::Srgb8`](super::Precision)
 /// and [`Precision::Hdr10`](super::Precision). `x = 0 → 0` (`n > 0`), `x ≥ 1 → 1`,
 /// `n = 0 → 1`; results below `2⁻¹²⁶` are flushed to 0. About 26 vector operations per 16
 /// lanes.
@@ -160,8 +161,8 @@ impl PowerKernel for PolyFast {
 
 /// `x^n ≈ exp2(n·log2 x)`, `log2` of degree 6 and `exp2` of degree 5: the fine level.
 ///
-/// Reference: the f64 `x^n`. Measured worst relative error (floor `2⁻¹⁴`): 8.6e-5, at
-/// `n = 1000`, `x ≈ 0.99035`; near the peak about 3e-7. Meets
+/// Reference: the f64 `x^n`. Measured worst relative error (floor `2⁻¹⁴`): 5.3e-5, at
+/// `n = 50`, `x ≈ 0.865292`; 1.5e-6 at `n = ½`; near the peak about 3e-7. Meets
 /// [`Precision::F16`](super::Precision) and everything coarser. Edge behaviour as
 /// [`PolyFast`]. About 29 vector operations per 16 lanes.
 ///
@@ -234,9 +235,9 @@ fn pow_wide<const FMA: bool>(x: f32, n: f32) -> f32 {
 /// `x^n ≈ exp2(n·log2 x)` evaluated in f64 (`log2` of degree 12, `exp2` of degree 6), rounded
 /// once to f32: the [`Precision::F32Reference`](super::Precision) kernel for non-integer `n`.
 ///
-/// Reference: the f64 `x^n`. Measured worst error: 0.50 ulp over the sweep, every `n`
-/// tested (the f64 core is accurate to ~1e-10, so the final rounding dominates), subnormal
-/// results included. Edge behaviour as [`PolyFast`] but subnormal inputs and results are
+/// Reference: the f64 `x^n`. Measured worst error: 0.63 ulp (at `n = 500`,
+/// `x ≈ 0.877217`), relative 6.0e-8; the f64 core is good to ~1e-10·`|n·log2 x|`, so the
+/// final rounding dominates. Subnormal results included. Edge behaviour as [`PolyFast`] but subnormal inputs and results are
 /// exact to within the ulp bound. About twice the work of [`PolyFine`] (8 f64 lanes per
 /// AVX-512 register).
 ///

@@ -313,4 +313,19 @@ mod tests {
         assert_eq!(Precision::Hdr10.kernel(12.5).name(), "poly-fast");
         assert_eq!(Precision::F16.kernel(12.5).name(), "poly-fine");
     }
+
+    #[test]
+    fn integer_kernels_only_where_cheaper() {
+        // 4095 = 12 ones: 11 squarings + 11 products + 2 = 24 < 26 (poly-fast).
+        assert_eq!(Precision::Srgb8.kernel(4095.0).name(), "integer");
+        // 65535 = 16 ones: 15 + 15 + 2 = 32 > 26.
+        assert_eq!(Precision::Srgb8.kernel(65535.0).name(), "poly-fast");
+        // F16: the bound n·6e-8 passes 2.4e-4 only up to n = 4000.
+        assert_eq!(Precision::F16.kernel(4000.0).name(), "integer");
+        assert_eq!(Precision::F16.kernel(4001.0).name(), "poly-fine");
+        // F32Reference: 8191 → 2·(12 + 12) + 6 = 54 < 60; 16383 → 2·(13 + 13) + 6 = 58;
+        // 65535 → 2·(15 + 15) + 6 = 66 > 60.
+        assert_eq!(Precision::F32Reference.kernel(8191.0).name(), "integer-wide");
+        assert_eq!(Precision::F32Reference.kernel(65535.0).name(), "poly-wide");
+    }
 }

@@ -6,8 +6,9 @@ use super::{LANES, PowerKernel, clamp_unit, sanitize_exponent};
 ///
 /// Not an approximation of `x^n` in the numerical sense but a different lobe of about the
 /// same width near `x = 1` (same value and slope at 1): the tail is much heavier. Measured
-/// worst relative error (floor `2⁻¹⁴`) against `x^n`: 0.21 at `n = 5` … 5.4e3 at
-/// `n = 1000` (x ≈ 0.99, where `x^n` has fallen to `2⁻¹⁴` but Schlick is still at ~0.1);
+/// worst relative error (floor `2⁻¹⁴`) against `x^n`: 1.0 at `n = ½`, 5.3e2 at `n = 5`,
+/// 1.4e3 at `n = 50`, 1.5e3 at `n = 1000` (x ≈ 0.990343, where `x^n` has fallen to `2⁻¹⁴`
+/// but Schlick is still near 0.1);
 /// see `docs/accuracy.md`. `x = 0 → 0` for `n > 0`, `x = 1 → 1`, `n = 0 → 1`; the
 /// denominator `n(1 − x) + x` is positive on `(0, 1]`, so no NaN and no sign change.
 ///

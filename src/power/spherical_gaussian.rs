@@ -12,8 +12,9 @@ const LOG2_E: f32 = core::f32::consts::LOG2_E;
 /// (it integrates in closed form). As an approximation of `x^n` it is poor away from the
 /// peak: at `x = 0` it gives `e^(−n)`, not 0. The exponential is computed with
 /// [`PolyFine`](super::PolyFine)'s `exp2` (2e-7), so the error measured is the
-/// substitute's: worst relative error (floor `2⁻¹⁴`) 0.61/1e4 at `n = 0.5` (x = 0, where
-/// `e^(−½) = 0.61` stands for 0) … 23 at `n = 1000`; see `docs/accuracy.md`. `x ≥ 1 → 1`,
+/// substitute's: worst relative error (floor `2⁻¹⁴`) 9.9e3 at `n = ½` (x = 0, where
+/// `e^(−½) = 0.61` stands for 0), 1.4 at `n = 50`, 4.8e-2 at `n = 1000`: it improves as
+/// the lobe narrows; see `docs/accuracy.md`. `x ≥ 1 → 1`,
 /// `n = 0 → 1`, results in `(0, 1]` (0 once they underflow).
 ///
 /// ```

@@ -17,9 +17,10 @@ const MAGIC: f32 = 12_582_912.0;
 /// `≈ h²/8·n(n−1)·x^(n−2)` with `h = 1/256`, which explodes for sharp highlights: the
 /// whole lobe of `n = 1000` lies within 4 intervals of 1.
 ///
-/// Measured worst relative error (floor `2⁻¹⁴`), over the sweep: 2.4e-5 at `n = 0.5`
-/// (x ≈ 6e-5, the steep start of `√x`)… up to 9.5 at `n = 1000` (x ≈ 0.9907, where the
-/// chord lies far above the curve); exact at the nodes and for `n = 1`. See
+/// Measured worst relative error (floor `2⁻¹⁴`), over the sweep: 0.999 at `n = ½` (x → 0,
+/// the chord of `√x` over the first interval), 1.8e-3 at `n = 5`, 6.9e-3 at `n = 50`, 0.60
+/// at `n = 500`, 4.0 at `n = 1000` (x ≈ 0.993103, where the chord lies far above the
+/// curve); exact for `n = 1`. See
 /// `docs/accuracy.md`. `x = 0 → 0^n`, `x ≥ 1 → 1`, `n = 0 → 1`. Costs a gather per lane.
 ///
 /// ```
