@@ -1,25 +1,25 @@
-//! Speed against accuracy, measured on this machine: the power kernels' chart and the batch
-//! ratio table.
+//! Speed against accuracy, measured on this machine: the power kernels' chart, the shading
+//! schemes' chart and the batch ratio table.
 //!
 //! `cargo run --release --example tradeoff` writes
 //! - `docs/img/tradeoff-kernels.svg` and `.csv`: worst relative error (log) against
 //!   nanoseconds per sample, one point per kernel and exponent;
-//! - `docs/img/batch-default.csv` (or `batch-native.csv` when built with
-//!   `-C target-cpu=native`): the batch path next to the naive Rust loop, the C peer and
-//!   the memory floor, as medians of ratios measured side by side in one run.
+//! - `docs/img/tradeoff-shading.svg` and `.csv`: mean per-pixel error against cost per pixel
+//!   for flat, Gouraud and Phong shading and the chooser (`phong::shading`), on a sphere at
+//!   five tessellations;
+//! - `docs/img/batch-default-tile.csv` and `batch-default-stream.csv` (`batch-native-*` when
+//!   built with `-C target-cpu=native`): the batch path next to the naive Rust loop, the C
+//!   peer and the memory floor, as medians of ratios measured side by side in one run.
 //!
 //! Options: `--quick` (fewer rounds and a sparser accuracy sweep), `--batch-only`,
-//! `--no-stream` (skip the 64 M-sample streaming run). Progress goes to stderr.
-//!
-//! The second chart, `docs/img/tradeoff-shading.svg` (flat / Gouraud / Phong shading and
-//! the chooser on a tessellated sphere), needs the shading-schemes module (`phong::shading`,
-//! issue 3); see `shading_chart` below for the hook.
+//! `--shading-only`, `--no-stream` (skip the 64 M-sample streaming run). Progress goes to stderr.
 
 #[path = "../benches/common/scenario.rs"]
 mod scenario;
 
 use phong::batch::{Soa3, SoaRgbMut};
 use phong::power::{Kernel, PowerKernel, Precision, pow_slice};
+use phong::shading::{Scheme, Triangle};
 use phong::{Lighting, Rgb};
 use plotters::prelude::*;
 use scenario::{AMBIENT, Peer, TILE, VIEWER};
@@ -430,12 +430,140 @@ fn stream_table(opts: &Opts) -> std::io::Result<()> {
     Ok(())
 }
 
-/// Hook for the second chart: per-pixel error against cost for flat, Gouraud and Phong
-/// shading and the chooser on a sphere at several tessellations. It needs
-/// `phong::shading::{Triangle, Flat, Gouraud, PhongShading, Scheme}` from the shading
-/// schemes issue, which this branch does not have yet.
-fn shading_chart() {
-    eprintln!("docs/img/tradeoff-shading.svg: skipped (needs phong::shading from the shading-schemes issue)");
+/// A UV sphere of radius 1 with `k` longitude segments and `k/2` latitude bands: triangles
+/// with the true (unit) normals at the vertices.
+fn sphere(k: usize) -> Vec<Triangle> {
+    let rows = (k / 2).max(2);
+    let at = |i: usize, j: usize| {
+        let th = std::f32::consts::PI * i as f32 / rows as f32;
+        let ph = std::f32::consts::TAU * j as f32 / k as f32;
+        glam::Vec3::new(th.sin() * ph.cos(), th.sin() * ph.sin(), th.cos())
+    };
+    let mut t = Vec::new();
+    for i in 0..rows {
+        for j in 0..k {
+            let (a, b, c, d) = (at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1));
+            if i > 0 {
+                t.push(Triangle::new([a, b, d], [a, b, d]));
+            }
+            if i + 1 < rows {
+                t.push(Triangle::new([b, c, d], [b, c, d]));
+            }
+        }
+    }
+    t
+}
+
+/// Per-pixel error against cost per pixel for flat, Gouraud and Phong shading and the
+/// chooser (`Scheme::cheapest` with half an 8-bit step), on a sphere at several
+/// tessellations. "Pixels" are a barycentric grid on every front-facing triangle; the
+/// reference is the model at the true sphere normal there.
+fn shading_chart(opts: &Opts) -> std::io::Result<()> {
+    eprintln!("shading chart: sphere, flat / Gouraud / Phong shading / chooser...");
+    let lights = [phong::Light::directional(glam::Vec3::new(1.0, 1.0, 2.0), Rgb::WHITE)];
+    let scene = Lighting::new(Rgb::splat(0.1), &lights, VIEWER);
+    let m = phong::Material::new(Rgb::splat(0.2), Rgb::new(0.7, 0.2, 0.2), Rgb::splat(0.5), 50.0).unwrap();
+    let tol = 0.5 / 255.0;
+    let grid = 8;
+    let bary: Vec<glam::Vec3> = (0..=grid)
+        .flat_map(|i| (0..=grid - i).map(move |j| (i, j)))
+        .map(|(i, j)| {
+            let (u, v) = (i as f32 / grid as f32, j as f32 / grid as f32);
+            glam::Vec3::new(1.0 - u - v, u, v)
+        })
+        .collect();
+    let mut csv = String::from("scheme,segments,triangles,pixels,ns_per_pixel,mean_error,max_error\n");
+    let mut points: Vec<(String, usize, f64, f64)> = Vec::new();
+    let reps = if opts.quick { 2 } else { 5 };
+    for k in [6usize, 12, 24, 48, 96] {
+        let tris: Vec<Triangle> = sphere(k).into_iter().filter(|t| t.face_normal().z > 0.0).collect();
+        let pixels = tris.len() * bary.len();
+        let reference: Vec<Rgb> = tris
+            .iter()
+            .flat_map(|t| {
+                bary.iter().map(|&b| {
+                    let p = t.position_at(b);
+                    scene.shade(&m, p, p.normalize())
+                })
+            })
+            .collect();
+        for name in ["flat", "gouraud", "phong", "chooser"] {
+            let mut out = vec![Rgb::BLACK; pixels];
+            let mut best = f64::INFINITY;
+            for _ in 0..reps {
+                let t0 = Instant::now();
+                let mut o = 0;
+                for t in &tris {
+                    let scheme = match name {
+                        "flat" => Scheme::Flat,
+                        "gouraud" => Scheme::Gouraud,
+                        "phong" => Scheme::Phong,
+                        _ => Scheme::cheapest(&scene, &m, t, tol),
+                    };
+                    let sh = scheme.prepare(&scene, &m, t);
+                    for &b in &bary {
+                        out[o] = sh.at(b);
+                        o += 1;
+                    }
+                }
+                black_box(&out);
+                best = best.min(t0.elapsed().as_secs_f64() * 1e9 / pixels as f64);
+            }
+            let errs: Vec<f64> =
+                out.iter().zip(&reference).map(|(a, b)| f64::from((*a - *b).abs().max_channel())).collect();
+            let mean = errs.iter().sum::<f64>() / errs.len() as f64;
+            let max = errs.iter().copied().fold(0.0, f64::max);
+            writeln!(csv, "{name},{k},{},{pixels},{best:.3},{mean:.4e},{max:.4e}", tris.len()).unwrap();
+            println!("{name:>8} k = {k:>3}: {best:7.2} ns/pixel (min of {reps}), mean error {mean:.3e}, max {max:.3e}");
+            points.push((name.to_owned(), k, best, mean));
+        }
+    }
+    std::fs::write("docs/img/tradeoff-shading.csv", &csv)?;
+    draw_shading(&points).map_err(|e| std::io::Error::other(e.to_string()))?;
+    eprintln!("wrote docs/img/tradeoff-shading.svg and .csv");
+    Ok(())
+}
+
+fn draw_shading(points: &[(String, usize, f64, f64)]) -> Result<(), Box<dyn std::error::Error>> {
+    let root = SVGBackend::new("docs/img/tradeoff-shading.svg", (1000, 700)).into_drawing_area();
+    root.fill(&WHITE)?;
+    let xmax = points.iter().map(|p| p.2).fold(0.0, f64::max) * 1.5;
+    let xmin = points.iter().map(|p| p.2).fold(f64::INFINITY, f64::min) / 1.5;
+    let ymax = points.iter().map(|p| p.3).fold(0.0, f64::max) * 3.0;
+    let ymin = points.iter().map(|p| p.3).fold(f64::INFINITY, f64::min).max(1e-9) / 3.0;
+    let mut chart = ChartBuilder::on(&root)
+        .caption(format!("Shading schemes on a sphere: error vs cost — {}", machine()), ("sans-serif", 16))
+        .margin(15)
+        .x_label_area_size(45)
+        .y_label_area_size(70)
+        .build_cartesian_2d((xmin..xmax).log_scale(), (ymin..ymax).log_scale())?;
+    chart
+        .configure_mesh()
+        .x_desc("ns per pixel (prepare + evaluate, min of repeats; label: longitude segments)")
+        .y_desc("mean per-pixel error vs the model at the true normal (linear, max channel)")
+        .draw()?;
+    for (i, name) in ["flat", "gouraud", "phong", "chooser"].iter().enumerate() {
+        let color = Palette99::pick(i).to_rgba();
+        let pts: Vec<(f64, f64, usize)> =
+            points.iter().filter(|p| p.0 == *name).map(|p| (p.2, p.3.max(1e-9), p.1)).collect();
+        chart
+            .draw_series(LineSeries::new(pts.iter().map(|&(x, y, _)| (x, y)), color.stroke_width(2)))?
+            .label(*name)
+            .legend(move |(x, y)| PathElement::new([(x - 8, y), (x + 8, y)], color.stroke_width(2)));
+        chart.draw_series(pts.iter().map(|&(x, y, _)| Circle::new((x, y), 4, color.filled())))?;
+        chart.draw_series(
+            pts.iter()
+                .map(|&(x, y, k)| Text::new(format!("{k}"), (x, y), ("sans-serif", 10).into_font().color(&color))),
+        )?;
+    }
+    let t = 0.5 / 255.0;
+    chart
+        .draw_series(LineSeries::new([(xmin, t), (xmax, t)], BLACK.mix(0.4)))?
+        .label("chooser tolerance 0.5/255")
+        .legend(move |(x, y)| PathElement::new([(x - 8, y), (x + 8, y)], BLACK.mix(0.4)));
+    chart.configure_series_labels().background_style(WHITE.mix(0.9)).border_style(BLACK).draw()?;
+    root.present()?;
+    Ok(())
 }
 
 fn main() -> std::io::Result<()> {
@@ -446,9 +574,12 @@ fn main() -> std::io::Result<()> {
         stream: !args.iter().any(|a| a == "--no-stream"),
     };
     eprintln!("machine: {} | {}", machine(), rustc());
+    if args.iter().any(|a| a == "--shading-only") {
+        return shading_chart(&opts);
+    }
     if !opts.batch_only {
         kernels_chart(&opts)?;
-        shading_chart();
+        shading_chart(&opts)?;
     }
     batch_table(&opts)
 }
