@@ -210,12 +210,14 @@ fn draw_kernels(points: &[(String, f32, f64, f64)]) -> Result<(), Box<dyn std::e
         .caption(format!("Specular power kernels: error vs cost — {}", machine()), ("sans-serif", 16))
         .margin(15)
         .x_label_area_size(45)
-        .y_label_area_size(70)
+        .y_label_area_size(80)
         .build_cartesian_2d((xmin..xmax).log_scale(), (1e-9f64..1e4f64).log_scale())?;
     chart
         .configure_mesh()
         .x_desc("ns per sample (x^n over a 4096-sample tile of N·H, median of interleaved rounds)")
         .y_desc("worst relative error vs f64 (floor 2^-14; 0 shown at 1e-9)")
+        .x_label_formatter(&|v| format!("{v:.2}"))
+        .y_label_formatter(&|v| format!("{v:.0e}"))
         .draw()?;
     let names: Vec<&str> = {
         let mut v: Vec<&str> = points.iter().map(|p| p.0.as_str()).collect();
@@ -246,7 +248,7 @@ fn draw_kernels(points: &[(String, f32, f64, f64)]) -> Result<(), Box<dyn std::e
         let t = f64::from(p.tolerance());
         chart
             .draw_series(LineSeries::new([(xmin, t), (xmax, t)], BLACK.mix(0.4).stroke_width(1)))?
-            .label(format!("{p:?} tolerance {t:e}"))
+            .label(format!("{p:?} tolerance {t:.1e}"))
             .legend(move |(x, y)| PathElement::new([(x - 8, y), (x + 8, y)], BLACK.mix(0.4)));
     }
     chart
@@ -535,12 +537,14 @@ fn draw_shading(points: &[(String, usize, f64, f64)]) -> Result<(), Box<dyn std:
         .caption(format!("Shading schemes on a sphere: error vs cost — {}", machine()), ("sans-serif", 16))
         .margin(15)
         .x_label_area_size(45)
-        .y_label_area_size(70)
+        .y_label_area_size(80)
         .build_cartesian_2d((xmin..xmax).log_scale(), (ymin..ymax).log_scale())?;
     chart
         .configure_mesh()
         .x_desc("ns per pixel (prepare + evaluate, min of repeats; label: longitude segments)")
         .y_desc("mean per-pixel error vs the model at the true normal (linear, max channel)")
+        .x_label_formatter(&|v| format!("{v:.1}"))
+        .y_label_formatter(&|v| format!("{v:.0e}"))
         .draw()?;
     for (i, name) in ["flat", "gouraud", "phong", "chooser"].iter().enumerate() {
         let color = Palette99::pick(i).to_rgba();

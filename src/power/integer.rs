@@ -22,11 +22,13 @@ fn integer_exponent(n: f32) -> Option<u32> {
 ///
 /// Reference: the f64 `x^n`. Measured worst error: relative ≈ 0.5·`n`·2⁻²⁴ (2.8e-5 at
 /// `n = 1000`, `x ≈ 0.995948`; 2.1e-6 at `n = 50`), stated as `n`·6e-8, so below the 8-bit,
-/// 10-bit and f16 tolerances up to `n ≈ 4000`; ulp error ≈ 0.54·`n` (541 at `n = 1000`;
-/// stated as `n`), so the f32 reference tier only for `n ≤ 4`. Exact for
-/// `n ≤ 2` up to one rounding. `x = 0 → 0` (`n ≥ 1`), `x ≥ 1 → 1`, `n = 0 → 1`; huge `n`
-/// underflows smoothly to 0 (results below `2⁻¹²⁶` go through subnormals). Cheapest kernel
-/// for integer `n`: `⌊log2 n⌋ + popcount(n) − 1` multiplications.
+/// 10-bit and f16 tolerances up to `n ≈ 4000`; ulp error ≈ 0.54·`n` (541 at `n = 1000`)
+/// for results ≥ `2⁻¹²⁶`. Results below `2⁻¹²⁶` are flushed to 0 (absolute
+/// error < 1.2e-38), so it has no ulp bound and the f32 reference tier uses
+/// [`IntegerWide`]. Exact for `n ≤ 2` up to one rounding. `x = 0 → 0` (`n ≥ 1`),
+/// `x ≥ 1 → 1`, `n = 0 → 1`; huge `n` → 0. Cheapest kernel for integer `n`:
+/// `⌊log2 n⌋ + popcount(n) − 1` multiplications, plus a compare that keeps every partial
+/// product normal.
 ///
 /// ```
 /// use phong::power::{Integer, PowerKernel};
@@ -34,9 +36,13 @@ fn integer_exponent(n: f32) -> Option<u32> {
 /// assert_eq!(k.pow(0.5), 0.03125); // 2⁻⁵, every product exact
 /// assert!(Integer::new(2.5).is_none()); // not an integer
 /// ```
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Integer {
     n: u32,
+    /// `2^(−126/n)`: bases below it give a result below `2⁻¹²⁶` and are flushed to 0 first,
+    /// so no squaring ever produces a subnormal (which costs a microcode assist per lane on
+    /// x86: measured 10–20 ns per value at n = 128…1000 without this).
+    below: f32,
 }
 
 impl Integer {
@@ -50,7 +56,10 @@ impl Integer {
     /// ```
     #[must_use]
     pub fn new(n: f32) -> Option<Integer> {
-        integer_exponent(n).map(|n| Integer { n })
+        integer_exponent(n).map(|n| Integer {
+            n,
+            below: if n == 0 { 0.0 } else { crate::math::powf(2.0_f64, -126.0 / f64::from(n)) as f32 },
+        })
     }
 }
 
@@ -64,7 +73,12 @@ impl PowerKernel for Integer {
     #[inline(always)]
     fn pow_block<const FMA: bool>(&self, xs: &mut [f32; LANES]) {
         // Bits outer, lanes inner: the lane loops are what gets vectorised.
-        let mut base = xs.map(clamp_unit);
+        let below = self.below;
+        // x < 2^(−126/n) ⇔ x^n < 2⁻¹²⁶: flush those to 0 before squaring (see `below`).
+        let mut base = xs.map(|x| {
+            let c = clamp_unit(x);
+            if c < below { 0.0 } else { c }
+        });
         let mut acc = [1.0_f32; LANES];
         let mut m = self.n;
         while m != 0 {

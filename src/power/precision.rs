@@ -91,11 +91,9 @@ impl Kernel {
             Kernel::Exact(_) | Kernel::IntegerWide(_) | Kernel::PolyWide(_) => {
                 Some(ErrorBound { relative: 1.2e-7, ulps: 1.0 })
             }
-            // Measured ≈ 0.6·n·2⁻²⁴ relative and ≈ 0.6·n ulp: stated with margin.
-            Kernel::Integer(_) => {
-                let m = n.max(1.0);
-                Some(ErrorBound { relative: m * 6.0e-8, ulps: m })
-            }
+            // Measured ≈ 0.5·n·2⁻²⁴ relative: stated with margin. No ulp bound: results
+            // below 2⁻¹²⁶ are flushed to 0.
+            Kernel::Integer(_) => Some(ErrorBound { relative: n.max(1.0) * 6.0e-8, ulps: f32::INFINITY }),
             Kernel::PolyFine(_) => Some(ErrorBound { relative: 1.0e-4, ulps: f32::INFINITY }),
             Kernel::PolyFast(_) => Some(ErrorBound { relative: 8.0e-4, ulps: f32::INFINITY }),
             Kernel::Table(_) | Kernel::Schlick(_) | Kernel::SphericalGaussian(_) => None,
@@ -306,9 +304,9 @@ mod tests {
         for p in [Precision::Srgb8, Precision::Hdr10, Precision::F16] {
             assert_eq!(p.kernel(5.0).name(), "integer", "{p:?}");
         }
-        // F32Reference at n = 5: Integer's bound is 5 ulp > 4, so IntegerWide.
+        // F32Reference: Integer has no ulp bound (it flushes subnormal results): IntegerWide.
         assert_eq!(Precision::F32Reference.kernel(5.0).name(), "integer-wide");
-        assert_eq!(Precision::F32Reference.kernel(2.0).name(), "integer");
+        assert_eq!(Precision::F32Reference.kernel(2.0).name(), "integer-wide");
         // Non-integer: polynomial levels by tier.
         assert_eq!(Precision::Hdr10.kernel(12.5).name(), "poly-fast");
         assert_eq!(Precision::F16.kernel(12.5).name(), "poly-fine");
