@@ -75,10 +75,11 @@ impl PowerKernel for Integer {
         // Bits outer, lanes inner: the lane loops are what gets vectorised.
         let below = self.below;
         // x < 2^(−126/n) ⇔ x^n < 2⁻¹²⁶: flush those to 0 before squaring (see `below`).
-        let mut base = xs.map(|x| {
+        let mut base = [0.0_f32; LANES];
+        for (b, &x) in base.iter_mut().zip(xs.iter()) {
             let c = clamp_unit(x);
-            if c < below { 0.0 } else { c }
-        });
+            *b = if c < below { 0.0 } else { c };
+        }
         let mut acc = [1.0_f32; LANES];
         let mut m = self.n;
         while m != 0 {
