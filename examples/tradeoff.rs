@@ -565,7 +565,12 @@ fn draw_shading(points: &[(String, usize, f64, f64)]) -> Result<(), Box<dyn std:
         .draw_series(LineSeries::new([(xmin, t), (xmax, t)], BLACK.mix(0.4)))?
         .label("chooser tolerance 0.5/255")
         .legend(move |(x, y)| PathElement::new([(x - 8, y), (x + 8, y)], BLACK.mix(0.4)));
-    chart.configure_series_labels().background_style(WHITE.mix(0.9)).border_style(BLACK).draw()?;
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(0.9))
+        .border_style(BLACK)
+        .position(SeriesLabelPosition::LowerLeft)
+        .draw()?;
     root.present()?;
     Ok(())
 }
