@@ -432,14 +432,18 @@ fn block_uniform<K: PowerKernel, const FMA: bool>(scene: &Scene<'_>, kernel: &K,
         let mut ndl = [0.0; LANES];
         let mut base = [0.0; LANES];
         for i in 0..LANES {
-            let d = n[0][i] * l.x + n[1][i] * l.y + n[2][i] * l.z;
-            ndl[i] = d;
-            base[i] = if scene.phong {
-                let k = 2.0 * d;
-                (n[0][i] * k - l.x) * v.x + (n[1][i] * k - l.y) * v.y + (n[2][i] * k - l.z) * v.z
-            } else {
-                (n[0][i] * s.x + n[1][i] * s.y + n[2][i] * s.z) * inv
-            };
+            ndl[i] = n[0][i] * l.x + n[1][i] * l.y + n[2][i] * l.z;
+        }
+        // Two loops rather than a select per lane: only one lobe's base is computed.
+        if scene.phong {
+            for i in 0..LANES {
+                let k = 2.0 * ndl[i];
+                base[i] = (n[0][i] * k - l.x) * v.x + (n[1][i] * k - l.y) * v.y + (n[2][i] * k - l.z) * v.z;
+            }
+        } else {
+            for i in 0..LANES {
+                base[i] = (n[0][i] * s.x + n[1][i] * s.y + n[2][i] * s.z) * inv;
+            }
         }
         for i in 0..LANES {
             // No select needed: clamp(N·L) is 0 on the unlit side (adding 0 changes
