@@ -88,7 +88,9 @@ mod lobe;
 mod math;
 mod single;
 
+pub mod batch;
 pub mod f64;
+pub mod power;
 pub mod shading;
 pub mod srgb;
 
