@@ -20,12 +20,14 @@
 //! features enabled at compile time are used. See `docs/performance.md` for measurements.
 //!
 //! # Agreement with the scalar path
-//! Each sample equals `lighting.shade_with(kernel, material, p, n̂)` with
-//! `n̂ = n·(1/‖n‖)`, up to rounding in the half vector and the use of FMA: when `L` and `V`
-//! are the same for all samples (directional light, infinite viewer) `H` is normalised once
-//! per light and `N·H` taken directly, which differs from the scalar `N·(L+V)/‖L+V‖` by a
-//! few ulps of the base; `x^n` amplifies that by `n`. `tests/batch_matches_scalar.rs`
-//! checks the difference stays within the kernel's error plus `n·2⁻²¹` relative.
+//! Each sample equals `lighting.shade_with(kernel, material, p, n/‖n‖)` up to rounding:
+//! `1/‖n‖` comes from a bit-level guess and three Newton steps (a few ulp, much cheaper
+//! than `sqrt` and a division); when `L` and `V` are the same for all samples (directional
+//! lights, infinite viewer) `N·H` is `(N·(L+V))·(1/‖L+V‖)` with the reciprocal taken once
+//! per light; sums use FMA where the CPU has it. Each of these moves the lobe's base by a
+//! few ulp, which `x^n` amplifies by `n`. `tests/batch_matches_scalar.rs` checks that the
+//! difference stays within twice the kernel's stated error plus `(n + 1)·2⁻²⁰` (relative to
+//! the light's energy).
 
 mod simd;
 
@@ -137,8 +139,6 @@ impl core::fmt::Display for BatchError {
     }
 }
 
-// `core::error::Error`, not only with `std`: the doctests above (and `no_std` callers) use
-// `?` into `Box<dyn Error>` in every feature set.
 impl core::error::Error for BatchError {}
 
 /// Shades every sample with the power computed by `kernel` (built for the material's
@@ -208,7 +208,8 @@ pub fn shade<K: PowerKernel>(
 /// let k = shade_at(&scene, &m, Precision::Srgb8, Soa3 { x: &x, y: &y, z: &z }, None,
 ///     SoaRgbMut { r: &mut r, g: &mut g, b: &mut b })?;
 /// assert_eq!(k.name(), "integer");
-/// assert_eq!(r[0], 1.0); // H = N: 1^50
+/// // H = N: 1^50 = 1, up to the batch's few-ulp 1/‖N‖ raised to the 50th power.
+/// assert!((r[0] - 1.0).abs() < 1e-5);
 /// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
 pub fn shade_at(

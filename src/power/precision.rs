@@ -91,11 +91,9 @@ impl Kernel {
             Kernel::Exact(_) | Kernel::IntegerWide(_) | Kernel::PolyWide(_) => {
                 Some(ErrorBound { relative: 1.2e-7, ulps: 1.0 })
             }
-            // Measured ≈ 0.6·n·2⁻²⁴ relative and ≈ 0.6·n ulp: stated with margin.
-            Kernel::Integer(_) => {
-                let m = n.max(1.0);
-                Some(ErrorBound { relative: m * 6.0e-8, ulps: m })
-            }
+            // Measured ≈ 0.5·n·2⁻²⁴ relative: stated with margin. No ulp bound: results
+            // below 2⁻¹²⁶ are flushed to 0.
+            Kernel::Integer(_) => Some(ErrorBound { relative: n.max(1.0) * 6.0e-8, ulps: f32::INFINITY }),
             Kernel::PolyFine(_) => Some(ErrorBound { relative: 1.0e-4, ulps: f32::INFINITY }),
             Kernel::PolyFast(_) => Some(ErrorBound { relative: 8.0e-4, ulps: f32::INFINITY }),
             Kernel::Table(_) | Kernel::Schlick(_) | Kernel::SphericalGaussian(_) => None,
@@ -157,7 +155,7 @@ impl PowerKernel for Kernel {
             Kernel::SphericalGaussian(k) => k.name(),
         }
     }
-    #[inline]
+    #[inline(always)]
     fn pow_block<const FMA: bool>(&self, xs: &mut [f32; LANES]) {
         match self {
             Kernel::Exact(k) => k.pow_block::<FMA>(xs),
@@ -306,11 +304,26 @@ mod tests {
         for p in [Precision::Srgb8, Precision::Hdr10, Precision::F16] {
             assert_eq!(p.kernel(5.0).name(), "integer", "{p:?}");
         }
-        // F32Reference at n = 5: Integer's bound is 5 ulp > 4, so IntegerWide.
+        // F32Reference: Integer has no ulp bound (it flushes subnormal results): IntegerWide.
         assert_eq!(Precision::F32Reference.kernel(5.0).name(), "integer-wide");
-        assert_eq!(Precision::F32Reference.kernel(2.0).name(), "integer");
+        assert_eq!(Precision::F32Reference.kernel(2.0).name(), "integer-wide");
         // Non-integer: polynomial levels by tier.
         assert_eq!(Precision::Hdr10.kernel(12.5).name(), "poly-fast");
         assert_eq!(Precision::F16.kernel(12.5).name(), "poly-fine");
+    }
+
+    #[test]
+    fn integer_kernels_only_where_cheaper() {
+        // 4095 = 12 ones: 11 squarings + 11 products + 2 = 24 < 26 (poly-fast).
+        assert_eq!(Precision::Srgb8.kernel(4095.0).name(), "integer");
+        // 65535 = 16 ones: 15 + 15 + 2 = 32 > 26.
+        assert_eq!(Precision::Srgb8.kernel(65535.0).name(), "poly-fast");
+        // F16: the bound n·6e-8 passes 2.4e-4 only up to n = 4000.
+        assert_eq!(Precision::F16.kernel(4000.0).name(), "integer");
+        assert_eq!(Precision::F16.kernel(4001.0).name(), "poly-fine");
+        // F32Reference: 8191 → 2·(12 + 12) + 6 = 54 < 60; 16383 → 2·(13 + 13) + 6 = 58;
+        // 65535 → 2·(15 + 15) + 6 = 66 > 60.
+        assert_eq!(Precision::F32Reference.kernel(8191.0).name(), "integer-wide");
+        assert_eq!(Precision::F32Reference.kernel(65535.0).name(), "poly-wide");
     }
 }
