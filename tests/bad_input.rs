@@ -303,7 +303,9 @@ proptest! {
     #[test]
     fn attenuation_factor_over_any_bits(kc in bits(), kl in bits(), kq in bits(), d in bits()) {
         let f = Attenuation { constant: kc, linear: kl, quadratic: kq }.factor(d);
-        if [kc, kl, kq, d].iter().all(|x| *x >= 0.0) {
+        // −0 coefficients are excluded: 1/(−0) = −∞ is IEEE's answer for a raw all-(−0)
+        // struct (the validated builder refuses all-zero coefficients).
+        if [kc, kl, kq, d].iter().all(|x| *x >= 0.0 && x.is_sign_positive()) {
             prop_assert!(f.is_nan() || f >= 0.0, "{f}");
         }
     }
