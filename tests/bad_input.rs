@@ -687,3 +687,76 @@ fn error_types_implement_error() {
     is_error::<ParameterError>();
     is_error::<BatchError>(); // in every feature set (it was `std`-only, failing libm doctests)
 }
+
+// --- BRDF, MTL mapping, GPU layout ----------------------------------------------------
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(1024))]
+
+    /// The `brdf` module (issue-brdf) over any bits: no panic anywhere; with unit N, L, V,
+    /// a finite exponent ≥ 0 and `u` in [0, 1)², every value, pdf and sample is non-NaN
+    /// and non-negative (pdfs and BRDF values), and sampled directions are unit.
+    #[test]
+    fn brdf_over_any_bits(
+        n in vec3(), l in vec3(), v in vec3(), s in bits(), u in [bits(), bits()], kd in rgb(), ks in rgb(),
+        un in unit_vec3(), ul in unit_vec3(), uv in unit_vec3(), us in 0.0f32..2000.0, uu in [0.0f32..1.0, 0.0f32..1.0],
+    ) {
+        use phong::brdf::{self, BlinnPhongNorm, Brdf, SpecularLobe};
+        let norms = [BlinnPhongNorm::Exact, BlinnPhongNorm::Approximate, BlinnPhongNorm::Microfacet];
+        let lobes = [SpecularLobe::ModifiedPhong, SpecularLobe::BlinnPhong(BlinnPhongNorm::Exact)];
+        // Anything goes: no panic.
+        for norm in norms {
+            let _ = (brdf::blinn_phong(n, l, v, s, norm), brdf::blinn_phong_normalization(s, norm));
+        }
+        let _ = (brdf::lambert(n, l, v), brdf::modified_phong(n, l, v, s), brdf::modified_phong_normalization(s));
+        let _ = (brdf::cosine_pdf(n, l), brdf::sample_cosine(n, u), brdf::modified_phong_pdf(n, l, v, s));
+        let _ = (brdf::sample_modified_phong(n, v, s, u), brdf::blinn_phong_pdf(n, l, v, s), brdf::sample_blinn_phong(n, v, s, u));
+        let _ = (brdf::check_energy(kd, ks), brdf::conserve_energy(kd, ks));
+        for lobe in lobes {
+            for b in [Brdf::new(kd, ks, s, lobe), Brdf::new_rescaled(kd, ks, s, lobe)].into_iter().flatten() {
+                let _ = (b.eval(n, l, v), b.pdf(n, l, v), b.sample(n, v, u), b.specular_probability());
+                let _ = (b.diffuse(), b.specular(), b.shininess(), b.lobe());
+            }
+        }
+        // Valid input: non-NaN, non-negative.
+        let ok = |x: f32| !x.is_nan() && x >= 0.0;
+        for norm in norms {
+            let f = brdf::blinn_phong(un, ul, uv, us, norm);
+            prop_assert!(ok(f), "blinn_phong brdf {f} ({norm:?}, n = {us})");
+        }
+        for (name, x) in [
+            ("lambert", brdf::lambert(un, ul, uv)),
+            ("modified_phong", brdf::modified_phong(un, ul, uv, us)),
+            ("cosine_pdf", brdf::cosine_pdf(un, ul)),
+            ("modified_phong_pdf", brdf::modified_phong_pdf(un, ul, uv, us)),
+            ("blinn_phong_pdf", brdf::blinn_phong_pdf(un, ul, uv, us)),
+        ] {
+            prop_assert!(ok(x), "{name} = {x} for n = {us}");
+        }
+        for smp in [brdf::sample_cosine(un, uu), brdf::sample_modified_phong(un, uv, us, uu), brdf::sample_blinn_phong(un, uv, us, uu)]
+            .into_iter()
+            .flatten()
+        {
+            prop_assert!(ok(smp.pdf) && (smp.direction.length() - 1.0).abs() < 1e-5, "{smp:?}");
+        }
+        let half = Rgb::splat(0.4);
+        let b = Brdf::new(half, half, us, SpecularLobe::ModifiedPhong).unwrap();
+        prop_assert!(!b.eval(un, ul, uv).is_nan() && ok(b.pdf(un, ul, uv)));
+        if let Some(smp) = b.sample(un, uv, uu) {
+            prop_assert!(ok(smp.pdf) && !smp.value.is_nan(), "{smp:?}");
+        }
+    }
+
+    /// `Material::from_mtl` and `GpuMaterial::from` over any bits: no panic; an accepted
+    /// MTL gives a material whose fields pass `Material::new`'s rules.
+    #[test]
+    fn mtl_and_gpu_over_any_bits(illum in any::<u32>(), ka in rgb(), kd in rgb(), ks in rgb(), ns in bits(), m in any_material()) {
+        let mtl = phong::Mtl { illum, ka, kd, ks, ns };
+        if let Ok(mat) = Material::from_mtl(&mtl) {
+            let again = Material::new(mat.ambient(), mat.diffuse(), mat.specular(), mat.shininess());
+            prop_assert!(again.is_ok(), "from_mtl accepted {mtl:?} as {mat:?}");
+        }
+        let g = phong::GpuMaterial::from(m);
+        prop_assert_eq!(g.shininess, m.shininess());
+    }
+}
