@@ -172,6 +172,23 @@ fn prepared(scheme: Scheme, lights: &[Light], m: &Material, t: &Triangle, w: Vec
     scheme.prepare(&s, m, t).at(w)
 }
 
+// --- BRDF form (phong::brdf) ---------------------------------------------------------
+
+#[no_panic]
+fn brdf_eval(n: Vec3, l: Vec3, v: Vec3, s: f32) -> f32 {
+    use phong::brdf::{self, BlinnPhongNorm};
+    brdf::blinn_phong(n, l, v, s, BlinnPhongNorm::Exact)
+        + brdf::modified_phong(n, l, v, s)
+        + brdf::lambert(n, l, v)
+        + brdf::blinn_phong_pdf(n, l, v, s)
+        + brdf::modified_phong_pdf(n, l, v, s)
+}
+
+#[no_panic]
+fn brdf_sample(b: &phong::brdf::Brdf, n: Vec3, v: Vec3, u: [f32; 2]) -> Option<phong::brdf::BrdfSample> {
+    b.sample(n, v, u)
+}
+
 /// The control: indexing a slice with an unchecked index can panic, so with
 /// `--features must-fail` the link must fail (`.ci/no-panic-check` checks that it does).
 #[cfg(feature = "must-fail")]
@@ -215,6 +232,12 @@ fn main() {
     let sc = schemes(&lights, &m, &t, w, black_box(7));
     let chosen = cheapest(&lights, &m, &t, black_box(1.0 / 255.0));
     acc += sc.r + prepared(chosen, &lights, &m, &t, w).g;
+
+    acc += brdf_eval(n, l, e, s);
+    let b = phong::brdf::Brdf::new(c * 0.5, c * 0.5, s, phong::brdf::SpecularLobe::ModifiedPhong);
+    if let Ok(b) = b {
+        acc += brdf_sample(&b, n, e, black_box([0.3, 0.7])).map_or(0.0, |x| x.pdf);
+    }
 
     #[cfg(feature = "must-fail")]
     {
