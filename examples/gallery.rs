@@ -6,6 +6,9 @@
 //! cargo run --release --example gallery -- OUT_DIR
 //! ```
 //!
+//! Figures 1–8 follow the seed document; figure 9 integrates a sphere under a sky with
+//! the `brdf` module's importance samplers (Monte Carlo against the closed form).
+//!
 //! Every pixel is shaded with the crate's public API in linear RGB and encoded to sRGB
 //! once, when the PNG is written (`phong::srgb`). It prints one line per file and a
 //! summary. Labels need a TrueType font from the system (see `common/text.rs`); without
@@ -19,6 +22,8 @@ mod common;
 mod figure;
 #[path = "gallery/lobes.rs"]
 mod lobes;
+#[path = "gallery/path_traced.rs"]
+mod path_traced;
 #[path = "gallery/schemes.rs"]
 mod schemes;
 #[path = "gallery/sheet.rs"]
@@ -48,6 +53,7 @@ fn main() -> Result<(), Box<dyn Error>> {
     figures.push(spheres::phong_vs_blinn(&sphere, &mut shade_calls));
     figures.extend(schemes.chooser);
     figures.push(lobes::lobes());
+    figures.push(path_traced::path_traced(&mut shade_calls));
     figures.sort_by_key(|f| f.file);
     let sheet = sheet::contact_sheet(&figures);
     figures.push(sheet);
