@@ -13,6 +13,10 @@
 //! - unsafe: the chosen scheme's sampled error exceeds the tolerance;
 //! - thrifty failure: the chooser picked a more expensive scheme than the oracle's.
 
+#[allow(dead_code, reason = "the report uses only the icosphere of the shared mesh code")]
+#[path = "common/mesh.rs"]
+mod mesh;
+
 use glam::Vec3;
 use phong::shading::{Flat, Gouraud, PhongShading, Scheme, Triangle};
 use phong::{Light, Lighting, Lobe, Material, Rgb, Viewer};
@@ -207,57 +211,16 @@ fn random_scene(rng: &mut SmallRng, t: &Triangle, n0: Vec3) -> Scene {
     Scene { lights, ambient: Rgb::splat(rng.random_range(0.0..0.3)), viewer, material }
 }
 
-/// An icosphere of radius 1 at the origin, `level` times subdivided, with exact normals.
+/// An icosphere of radius 1 at the origin, `level` times subdivided, with exact normals
+/// (the examples' shared mesh code).
 fn icosphere(level: u32) -> Vec<Triangle> {
-    let p = (1.0 + 5.0_f32.sqrt()) / 2.0;
-    let v = [
-        Vec3::new(-1.0, p, 0.0),
-        Vec3::new(1.0, p, 0.0),
-        Vec3::new(-1.0, -p, 0.0),
-        Vec3::new(1.0, -p, 0.0),
-        Vec3::new(0.0, -1.0, p),
-        Vec3::new(0.0, 1.0, p),
-        Vec3::new(0.0, -1.0, -p),
-        Vec3::new(0.0, 1.0, -p),
-        Vec3::new(p, 0.0, -1.0),
-        Vec3::new(p, 0.0, 1.0),
-        Vec3::new(-p, 0.0, -1.0),
-        Vec3::new(-p, 0.0, 1.0),
-    ]
-    .map(Vec3::normalize);
-    let faces: [[usize; 3]; 20] = [
-        [0, 11, 5],
-        [0, 5, 1],
-        [0, 1, 7],
-        [0, 7, 10],
-        [0, 10, 11],
-        [1, 5, 9],
-        [5, 11, 4],
-        [11, 10, 2],
-        [10, 7, 6],
-        [7, 1, 8],
-        [3, 9, 4],
-        [3, 4, 2],
-        [3, 2, 6],
-        [3, 6, 8],
-        [3, 8, 9],
-        [4, 9, 5],
-        [2, 4, 11],
-        [6, 2, 10],
-        [8, 6, 7],
-        [9, 8, 1],
-    ];
-    let mut tris: Vec<[Vec3; 3]> = faces.iter().map(|f| [v[f[0]], v[f[1]], v[f[2]]]).collect();
-    for _ in 0..level {
-        tris = tris
-            .iter()
-            .flat_map(|&[a, b, c]| {
-                let (ab, bc, ca) = ((a + b).normalize(), (b + c).normalize(), (c + a).normalize());
-                [[a, ab, ca], [ab, b, bc], [ca, bc, c], [ab, bc, ca]]
-            })
-            .collect();
-    }
-    tris.into_iter().map(|p| Triangle::new(p, p)).collect()
+    let mesh = mesh::icosphere(Vec3::ZERO, 1.0, level);
+    (0..mesh.triangles.len())
+        .map(|t| {
+            let (positions, normals) = mesh.corners(t);
+            Triangle::new(positions, normals)
+        })
+        .collect()
 }
 
 fn main() {
