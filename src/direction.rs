@@ -38,8 +38,13 @@ pub(crate) fn unit_or_zero(v: Vec3) -> Vec3 {
 #[inline]
 pub(crate) fn length_and_unit_between(to: Vec3, from: Vec3) -> (Real, Vec3) {
     let d = to - from;
-    if d.is_finite() || !(to.is_finite() && from.is_finite()) {
-        length_and_unit(d)
+    let len2 = d.length_squared();
+    if (TINY..Real::INFINITY).contains(&len2) {
+        // The common case: one range check, as in `length_and_unit`.
+        let len = math::sqrt(len2);
+        (len, d / len)
+    } else if d.is_finite() || !(to.is_finite() && from.is_finite()) {
+        length_and_unit_scaled(d)
     } else {
         overflowed_difference(to, from)
     }

@@ -60,6 +60,10 @@ impl Attenuation {
     #[inline]
     #[must_use]
     pub fn factor(&self, d: Real) -> Real {
+        if self.linear == 0.0 && self.quadratic == 0.0 {
+            // No distance terms (the default): independent of d, also at d = ∞.
+            return 1.0 / self.constant;
+        }
         if d == Real::INFINITY {
             // Horner's form below would make 0·∞ = NaN for a zero `kl` or `kq`: the limit
             // is 0 if any distance term is on, else 1/kc.

@@ -2,7 +2,7 @@
 
 use super::light::Light;
 use super::material::Material;
-use super::real::Vec3;
+use super::real::{Real, Vec3};
 use super::reflection::{blinn_phong_lit, phong_lit};
 use super::rgb::Rgb;
 use super::viewer::Viewer;
@@ -180,14 +180,25 @@ impl<'a> Lighting<'a> {
             }
             // ∞·0 → 0 (not NaN) here and below: a light colour times a huge factor (an
             // inverse-square light very close) can overflow where a factor is exactly 0.
-            let e = light.color.mul_limit(Rgb::splat(incident.factor));
+            // Only an infinite factor can meet a zero channel; the common finite case is a
+            // plain product.
+            let e = if incident.factor < Real::INFINITY {
+                light.color * incident.factor
+            } else {
+                light.color.mul_limit(Rgb::splat(incident.factor))
+            };
+            // N·L > 0 (or NaN) here, so this product cannot be ∞·0.
             diffuse += e * n_dot_l.clamp(0.0, 1.0);
             if specular_on {
                 let lobe = match material.lobe {
                     Lobe::BlinnPhong => blinn_phong_lit(normal, l, v, material.shininess),
                     Lobe::Phong => phong_lit(normal, l, v, n_dot_l, material.shininess),
                 };
-                specular += e.mul_limit(Rgb::splat(lobe));
+                // A zero lobe adds exactly nothing (and skipping it avoids ∞·0); NaN is
+                // added, to show in the result.
+                if lobe != 0.0 {
+                    specular += e * lobe;
+                }
             }
         }
         ShadeParts {
