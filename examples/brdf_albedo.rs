@@ -12,37 +12,25 @@
 //! (clustered at the horizon) × the midpoint rule in φ, with about 10 nodes across the
 //! lobe; its error against the closed forms at V = N is printed too.
 
+// plotters' text layout (ab_glyph, enabled for the gallery's labels) needs a registered
+// font for the SVG captions: the examples share the gallery's font loader.
+#[allow(dead_code, reason = "only the font registration is used here")]
+#[path = "common/text.rs"]
+mod text;
+
 use glam::DVec3;
 use phong::f64::brdf::{self, BlinnPhongNorm};
 use plotters::prelude::*;
-use std::f64::consts::PI;
 use std::fmt::Write as _;
 
-const GL_X: [f64; 4] =
-    [-0.861_136_311_594_052_6, -0.339_981_043_584_856_3, 0.339_981_043_584_856_3, 0.861_136_311_594_052_6];
-const GL_W: [f64; 4] =
-    [0.347_854_845_137_453_9, 0.652_145_154_862_546_1, 0.652_145_154_862_546_1, 0.347_854_845_137_453_9];
+/// The quadrature rule is the test suite's own (`tests/brdf_common`), so the chart and the
+/// tests integrate the same way.
+#[path = "../tests/brdf_common/mod.rs"]
+mod brdf_common;
 
 /// `∫ g(L) dω` over the upper hemisphere of +Z (see the module docs for the rule).
 fn hemisphere(n: f64, g: impl Fn(DVec3) -> f64) -> f64 {
-    let panels = ((0.5 * PI) / (0.1 / (n + 1.0).sqrt()) / 4.0).ceil().max(16.0) as usize;
-    let n_phi = 8 * panels;
-    let (ds, dp) = (1.0 / panels as f64, 2.0 * PI / n_phi as f64);
-    let mut sum = 0.0;
-    for i in 0..panels {
-        for (x, w) in GL_X.iter().zip(GL_W) {
-            let s = (i as f64 + 0.5 + 0.5 * x) * ds;
-            let theta = 0.5 * PI * (1.0 - (1.0 - s) * (1.0 - s));
-            let ring: f64 = (0..n_phi)
-                .map(|j| {
-                    let phi = (j as f64 + 0.5) * dp;
-                    g(DVec3::new(theta.sin() * phi.cos(), theta.sin() * phi.sin(), theta.cos()))
-                })
-                .sum();
-            sum += 0.5 * w * ring * PI * (1.0 - s) * theta.sin();
-        }
-    }
-    sum * ds * dp
+    brdf_common::hemisphere_integral(brdf_common::resolution(n), g)
 }
 
 /// The five lobes, per unit reflectance.
@@ -72,6 +60,7 @@ fn closed_form_at_normal(i: usize, n: f64) -> f64 {
 }
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
+    text::available();
     let out = std::env::args().nth(1).unwrap_or_else(|| "docs/img".to_owned());
     std::fs::create_dir_all(&out)?;
     // n from 0 and then 0.1 … 1000, 12 points per decade.

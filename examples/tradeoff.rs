@@ -17,6 +17,12 @@
 #[path = "../benches/common/scenario.rs"]
 mod scenario;
 
+// plotters' text layout (ab_glyph, enabled for the gallery's labels) needs a registered
+// font for the SVG captions: the examples share the gallery's font loader.
+#[allow(dead_code, reason = "only the font registration is used here")]
+#[path = "common/text.rs"]
+mod text;
+
 use phong::batch::{Soa3, SoaRgbMut};
 use phong::power::{Kernel, PowerKernel, Precision, pow_slice};
 use phong::shading::{Scheme, Triangle};
@@ -576,6 +582,7 @@ fn draw_shading(points: &[(String, usize, f64, f64)]) -> Result<(), Box<dyn std:
 }
 
 fn main() -> std::io::Result<()> {
+    text::available();
     let args: Vec<String> = std::env::args().collect();
     let opts = Opts {
         quick: args.iter().any(|a| a == "--quick"),
