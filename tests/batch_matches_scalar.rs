@@ -119,6 +119,79 @@ fn batch_equals_scalar_for_every_kernel_lobe_and_viewer() {
     }
 }
 
+/// Only directional lights and an infinite viewer: the scenes the hand-written AVX-512 loop
+/// takes (32 samples per iteration), with slices long enough to run it several times and
+/// tails of every kind; spot cones on directional lights scale their energy.
+#[test]
+fn uniform_scenes_every_kernel_lobe_and_light_count() {
+    let mut rng = Rng(0x0005_eed0_fa11);
+    for (n_lights, len) in [(1, 32), (1, 100), (2, 64), (3, 95), (8, 161), (16, 70)] {
+        for lobe in [Lobe::BlinnPhong, Lobe::Phong] {
+            for shininess in [0.0, 1.0, 5.0, 50.0, 128.0, 1000.0, 37.5] {
+                let mut c = case(&mut rng, n_lights, lobe, false, shininess, len);
+                c.lights = (0..n_lights)
+                    .map(|i| {
+                        let l = Light::directional(rng.vec(), Rgb::new(rng.next(), rng.next(), rng.next()));
+                        if i % 3 == 2 { l.with_spot(rng.vec(), 1.2, 2.0).unwrap() } else { l }
+                    })
+                    .collect();
+                // Normals near the mirror direction of the first light, so the highlight's
+                // peak (where x^n is most sensitive to the base) is in the data.
+                let (l, v) = match (c.lights[0].source(), c.viewer) {
+                    (phong::Source::Directional { to_light }, Viewer::Infinite(v)) => (to_light, v),
+                    _ => unreachable!(),
+                };
+                let h = (l + v).normalize_or_zero();
+                for i in (0..len).step_by(7) {
+                    let jitter = rng.vec() * 0.01;
+                    for k in 0..3 {
+                        c.normals[k][i] = (h + jitter)[k] * (0.5 + rng.next());
+                    }
+                }
+                for k in Kernel::every(shininess) {
+                    check(&c, &k);
+                }
+            }
+        }
+    }
+}
+
+/// Zero, NaN, huge and tiny normals inside otherwise ordinary 32-sample blocks: the
+/// hand-written loop hands those blocks to the portable one, whose results must still be
+/// the scalar path's (zero → unlit, NaN → NaN, any finite length → the unit normal's shade).
+#[test]
+fn uniform_scenes_odd_normals_inside_blocks() {
+    let lights = [Light::directional(Vec3::new(0.0, 0.6, 0.8), Rgb::WHITE)];
+    let scene = Lighting::new(Rgb::splat(0.5), &lights, Viewer::Infinite(Vec3::new(0.0, -0.6, 0.8)));
+    let m = Material::new(Rgb::splat(0.5), Rgb::splat(0.5), Rgb::splat(0.5), 50.0).unwrap();
+    let len = 96;
+    let mut x = vec![0.1_f32; len];
+    let y = vec![0.0_f32; len];
+    let mut z = vec![1.0_f32; len];
+    (x[3], z[3]) = (0.0, 0.0); // zero
+    x[40] = f32::NAN;
+    (x[41], z[41]) = (1e30, 3e30); // ‖N‖² overflows
+    (x[70], z[70]) = (1e-30, 3e-30); // ‖N‖² underflows
+    for p in Precision::ALL {
+        let (mut r, mut g, mut b) = (vec![0.0; len], vec![0.0; len], vec![0.0; len]);
+        let k =
+            shade_at(&scene, &m, p, Soa3 { x: &x, y: &y, z: &z }, None, SoaRgbMut { r: &mut r, g: &mut g, b: &mut b })
+                .unwrap();
+        assert_eq!(r[3], 0.25, "{p:?}: zero normal gave {}", r[3]);
+        assert!(r[40].is_nan() && g[40].is_nan() && b[40].is_nan(), "{p:?}: NaN normal gave {}", r[40]);
+        let want = scene.shade_with(&k, &m, Vec3::ZERO, Vec3::new(1.0, 0.0, 3.0).normalize());
+        for i in [41, 70] {
+            let d = (Rgb::new(r[i], g[i], b[i]) - want).abs().max_channel();
+            assert!(d <= 2e-5, "{p:?}: sample {i} gave {:?}, scalar {want:?}", Rgb::new(r[i], g[i], b[i]));
+        }
+        let want = scene.shade_with(&k, &m, Vec3::ZERO, Vec3::new(0.1, 0.0, 1.0).normalize());
+        for i in (0..len).filter(|i| ![3, 40, 41, 70].contains(i)) {
+            let d = (Rgb::new(r[i], g[i], b[i]) - want).abs().max_channel();
+            assert!(d <= 2e-5, "{p:?}: sample {i} gave {:?}, scalar {want:?}", Rgb::new(r[i], g[i], b[i]));
+        }
+    }
+}
+
 #[test]
 fn many_lights_beyond_the_prepared_sixteen() {
     let mut rng = Rng(42);

@@ -29,6 +29,8 @@
 //! difference stays within twice the kernel's stated error plus `(n + 1)·2⁻²⁰` (relative to
 //! the light's energy).
 
+#[cfg(target_arch = "x86_64")]
+mod avx512;
 mod simd;
 
 use crate::power::{Kernel, PowerKernel, Precision};
@@ -179,10 +181,10 @@ pub fn shade<K: PowerKernel>(
     if out.len() != Some(len) {
         return Err(BatchError::LengthMismatch);
     }
-    if let Some(p) = positions {
-        if p.len() != Some(len) {
-            return Err(BatchError::LengthMismatch);
-        }
+    if let Some(p) = positions
+        && p.len() != Some(len)
+    {
+        return Err(BatchError::LengthMismatch);
     }
     let scene = simd::Scene::new(lighting, material);
     if scene.needs_positions() && positions.is_none() {

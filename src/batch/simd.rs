@@ -17,7 +17,7 @@ use glam::Vec3;
 use super::{Soa3, SoaRgbMut};
 
 /// Below this, squared lengths may have lost bits to underflow (as in the scalar code).
-const TINY: f32 = f32::MIN_POSITIVE / f32::EPSILON;
+pub(super) const TINY: f32 = f32::MIN_POSITIVE / f32::EPSILON;
 /// Lights prepared once per call; more lights are prepared per block.
 const PREPARED: usize = 16;
 
@@ -25,7 +25,7 @@ type Lanes = [f32; LANES];
 
 /// One light, with everything that is the same for all samples worked out once.
 #[derive(Clone, Copy, Debug)]
-enum Prepared {
+pub(super) enum Prepared {
     /// Contributes nothing (zero factor or zero direction).
     Off,
     /// Directional: `L` and the factor are uniform. `half = (s, inv)` when the viewer is
@@ -38,16 +38,16 @@ enum Prepared {
 /// The scene as the block loop reads it.
 #[derive(Debug)]
 pub(super) struct Scene<'a> {
-    lights: &'a [Light],
-    prepared: [Prepared; PREPARED],
-    viewer: Viewer,
-    ambient: Rgb,
-    diffuse: Rgb,
-    specular: Rgb,
-    specular_on: bool,
-    phong: bool,
+    pub(super) lights: &'a [Light],
+    pub(super) prepared: [Prepared; PREPARED],
+    pub(super) viewer: Viewer,
+    pub(super) ambient: Rgb,
+    pub(super) diffuse: Rgb,
+    pub(super) specular: Rgb,
+    pub(super) specular_on: bool,
+    pub(super) phong: bool,
     /// All lights directional (and prepared), viewer infinite: [`block_uniform`] applies.
-    uniform: bool,
+    pub(super) uniform: bool,
 }
 
 /// `(s, 1/‖s‖)` such that `N·normalize(s) = (N·s')·inv`, rescaled when `‖s‖²` would
@@ -505,7 +505,7 @@ fn store(out: &mut SoaRgbMut<'_>, o: &[Lanes; 3], at: usize, len: usize) {
 
 /// All blocks; the last one padded with zero normals (unlit) and stored partially.
 #[inline(always)]
-fn blocks<K: PowerKernel, const FMA: bool>(
+pub(super) fn blocks<K: PowerKernel, const FMA: bool>(
     scene: &Scene<'_>,
     kernel: &K,
     normals: Soa3<'_>,
@@ -542,6 +542,33 @@ fn dispatch<K: PowerKernel>(
     positions: Option<Soa3<'_>>,
     out: SoaRgbMut<'_>,
 ) {
+    // Uniform scenes on AVX-512 go to the hand-written loop. `hand_written` exists in two
+    // forms, one per kind of clone; the AVX-512 one is compiled with the features the loop
+    // needs, and this clone has them too, so calling it is safe.
+    #[multiversion::target::target_cfg(all(target_arch = "x86_64", target_feature = "avx512f"))]
+    #[target_feature(enable = "avx512f,avx512dq,fma")]
+    fn hand_written<'o, K: PowerKernel>(
+        scene: &Scene<'_>,
+        kernel: &K,
+        normals: Soa3<'_>,
+        out: SoaRgbMut<'o>,
+    ) -> Option<SoaRgbMut<'o>> {
+        if !scene.uniform {
+            return Some(out);
+        }
+        super::avx512::uniform(scene, kernel, normals, out);
+        None
+    }
+    #[multiversion::target::target_cfg(not(all(target_arch = "x86_64", target_feature = "avx512f")))]
+    fn hand_written<'o, K: PowerKernel>(
+        _: &Scene<'_>,
+        _: &K,
+        _: Soa3<'_>,
+        out: SoaRgbMut<'o>,
+    ) -> Option<SoaRgbMut<'o>> {
+        Some(out)
+    }
+    let Some(out) = hand_written(scene, kernel, normals, out) else { return };
     if multiversion::target::target_cfg_f!(target_feature = "fma") {
         blocks::<K, true>(scene, kernel, normals, positions, out);
     } else {

@@ -6,7 +6,7 @@
 //! growth stays below `n·2⁻⁵³`, and one final rounding to f32 gives ≤ 1 ulp. Every partial
 //! product is `≥ x^n`, so nothing underflows before the result does.
 
-use super::{LANES, PowerKernel, clamp_unit, sanitize_exponent};
+use super::{LANES, PowerKernel, Shape, clamp_unit, sanitize_exponent};
 
 /// The largest exponent accepted: f32 integers are exact up to 2²⁴.
 const MAX_N: f32 = 16_777_216.0;
@@ -97,6 +97,10 @@ impl PowerKernel for Integer {
         }
         *xs = acc;
     }
+    #[inline]
+    fn shape(&self) -> Shape {
+        Shape::Integer { n: self.n, below: self.below }
+    }
 }
 
 /// `clamp(x, 0, 1)^n` by repeated squaring in f64, rounded once to f32, for integer
@@ -112,9 +116,15 @@ impl PowerKernel for Integer {
 /// let k = IntegerWide::new(3.0).unwrap();
 /// assert_eq!(k.pow(0.1), 0.001); // 0.1³ = 1e-3, correctly rounded to f32
 /// ```
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct IntegerWide {
     n: u32,
+    /// `2^(−152/n)`: bases below it give `x^n < 2⁻¹⁵²`, which rounds to 0 in f32, and are
+    /// flushed to 0 first. Then every partial product `x^(2^i) ≥ x^n ≥ 2⁻¹⁵²` is a normal
+    /// f64: without this, tiny bases (say 1e-30 at `n = 50`) went through subnormal f64
+    /// squares, which cost a microcode assist per lane. The margin 2⁻² over the rounding
+    /// threshold `2⁻¹⁵⁰` covers the f32 rounding of `below` for every `n ≤ 2²⁴`.
+    below: f32,
 }
 
 impl IntegerWide {
@@ -128,7 +138,10 @@ impl IntegerWide {
     /// ```
     #[must_use]
     pub fn new(n: f32) -> Option<IntegerWide> {
-        integer_exponent(n).map(|n| IntegerWide { n })
+        integer_exponent(n).map(|n| IntegerWide {
+            n,
+            below: if n == 0 { 0.0 } else { crate::math::powf(2.0_f64, -152.0 / f64::from(n)) as f32 },
+        })
     }
 }
 
@@ -141,7 +154,11 @@ impl PowerKernel for IntegerWide {
     }
     #[inline(always)]
     fn pow_block<const FMA: bool>(&self, xs: &mut [f32; LANES]) {
-        let mut base = xs.map(|x| f64::from(clamp_unit(x)));
+        let below = self.below;
+        let mut base = xs.map(|x| {
+            let c = clamp_unit(x);
+            f64::from(if c < below { 0.0 } else { c })
+        });
         let mut acc = [1.0_f64; LANES];
         let mut m = self.n;
         while m != 0 {
@@ -158,6 +175,10 @@ impl PowerKernel for IntegerWide {
             }
         }
         *xs = acc.map(|a| a as f32);
+    }
+    #[inline]
+    fn shape(&self) -> Shape {
+        Shape::IntegerWide { n: self.n, below: self.below }
     }
 }
 

@@ -107,6 +107,38 @@ pub trait PowerKernel: Copy + core::fmt::Debug {
     /// hardware FMA it is correct but slow. Results with and without FMA differ only by
     /// rounding, well inside the kernel's stated error.
     fn pow_block<const FMA: bool>(&self, xs: &mut [f32; LANES]);
+
+    /// What the batch path's hand-written vector loops may compute instead of calling
+    /// [`pow_block`](PowerKernel::pow_block): an implementation detail of this crate's own
+    /// kernels. The default, [`Shape::Opaque`], is always correct.
+    #[doc(hidden)]
+    #[inline]
+    fn shape(&self) -> Shape {
+        Shape::Opaque
+    }
+}
+
+/// A kernel's computation in a form the batch path can inline into explicit vector code
+/// (not part of the stable API; see [`PowerKernel::shape`]).
+#[doc(hidden)]
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Shape {
+    /// `x^n` by repeated squaring in f32, with bases below `below` flushed to 0 ([`Integer`]).
+    Integer {
+        /// The exponent.
+        n: u32,
+        /// Bases below this give results below `2⁻¹²⁶`.
+        below: f32,
+    },
+    /// `x^n` by repeated squaring in f64, rounded once to f32 ([`IntegerWide`]).
+    IntegerWide {
+        /// The exponent.
+        n: u32,
+        /// Bases below this give results that round to 0 in f32.
+        below: f32,
+    },
+    /// Only [`PowerKernel::pow_block`] knows.
+    Opaque,
 }
 
 /// `a·b + c`, fused when `FMA` (and `std`, which provides `mul_add`) is on.

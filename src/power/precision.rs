@@ -169,6 +169,14 @@ impl PowerKernel for Kernel {
             Kernel::SphericalGaussian(k) => k.pow_block::<FMA>(xs),
         }
     }
+    #[inline]
+    fn shape(&self) -> super::Shape {
+        match self {
+            Kernel::IntegerWide(k) => k.shape(),
+            Kernel::Integer(k) => k.shape(),
+            _ => super::Shape::Opaque,
+        }
+    }
 }
 
 /// What the shaded result is written to, which fixes how accurate the power must be.
