@@ -69,11 +69,13 @@ struct Dir {
     h: [f32; 3],
     /// `L·V`, for Phong's `R·V`.
     lv: f32,
-    /// `colour · spot factor` per channel.
-    e: [f32; 3],
+    /// `kd ⊙ colour · spot factor`: the diffuse term's weight per channel.
+    ed: [f32; 3],
+    /// `ks ⊙ colour · spot factor`: the highlight's weight per channel.
+    es: [f32; 3],
 }
 
-const OFF: Dir = Dir { l: [0.0; 3], h: [0.0; 3], lv: 0.0, e: [0.0; 3] };
+const OFF: Dir = Dir { l: [0.0; 3], h: [0.0; 3], lv: 0.0, ed: [0.0; 3], es: [0.0; 3] };
 
 /// Shades a uniform scene (`scene.uniform`) with `kernel`: the dispatched entry point.
 #[target_feature(enable = "avx512f,avx512dq,fma")]
@@ -217,8 +219,6 @@ fn part<'a>(n: Soa3<'a>, out: &'a mut SoaRgbMut<'_>, at: usize, len: usize) -> (
 struct Ctx<'d> {
     dirs: &'d [Dir],
     ambient: [f32; 3],
-    diffuse: [f32; 3],
-    specular: [f32; 3],
     specular_on: bool,
     phong: bool,
     v: [f32; 3],
@@ -250,18 +250,18 @@ fn block<K: PowerKernel, const P: u8>(ctx: &Ctx<'_>, kernel: &K, [nx, ny, nz]: [
             ndv[u] = _mm512_mul_ps(dot(nx[u], ny[u], nz[u], ctx.v), inv[u]);
         }
     }
-    let (mut dr, mut dg, mut db) = ([zero; U], [zero; U], [zero; U]);
-    let (mut sr, mut sg, mut sb) = ([zero; U], [zero; U], [zero; U]);
+    // Accumulated straight into the output, from the ambient term: `kd` and `ks` are folded
+    // into each light's weights, so a light costs 6 FMAs and no final pass is needed.
+    let mut rgb = [[splat(ctx.ambient[0]); U], [splat(ctx.ambient[1]); U], [splat(ctx.ambient[2]); U]];
     for d in ctx.dirs {
-        let (er, eg, eb) = (splat(d.e[0]), splat(d.e[1]), splat(d.e[2]));
         let mut ndl = [zero; U];
         let mut base = [zero; U];
         for u in 0..U {
             ndl[u] = _mm512_mul_ps(dot(nx[u], ny[u], nz[u], d.l), inv[u]);
             let c = _mm512_min_ps(_mm512_max_ps(ndl[u], zero), splat(1.0));
-            dr[u] = _mm512_fmadd_ps(er, c, dr[u]);
-            dg[u] = _mm512_fmadd_ps(eg, c, dg[u]);
-            db[u] = _mm512_fmadd_ps(eb, c, db[u]);
+            for (ch, w) in rgb.iter_mut().zip(d.ed) {
+                ch[u] = _mm512_fmadd_ps(splat(w), c, ch[u]);
+            }
             if ctx.specular_on {
                 base[u] = if ctx.phong {
                     _mm512_fmsub_ps(_mm512_mul_ps(ndl[u], splat(2.0)), ndv[u], splat(d.lv))
@@ -276,18 +276,11 @@ fn block<K: PowerKernel, const P: u8>(ctx: &Ctx<'_>, kernel: &K, [nx, ny, nz]: [
                 // The gate: no highlight where N·L ≤ 0.
                 let lit = _mm512_cmp_ps_mask::<_CMP_GT_OQ>(ndl[u], zero);
                 let p = _mm512_maskz_mov_ps(lit, p[u]);
-                sr[u] = _mm512_fmadd_ps(er, p, sr[u]);
-                sg[u] = _mm512_fmadd_ps(eg, p, sg[u]);
-                sb[u] = _mm512_fmadd_ps(eb, p, sb[u]);
+                for (ch, w) in rgb.iter_mut().zip(d.es) {
+                    ch[u] = _mm512_fmadd_ps(splat(w), p, ch[u]);
+                }
             }
         }
-    }
-    let (a, kd, ks) = (ctx.ambient, ctx.diffuse, ctx.specular);
-    let mut rgb = [[zero; U]; 3];
-    for u in 0..U {
-        rgb[0][u] = _mm512_fmadd_ps(splat(ks[0]), sr[u], _mm512_fmadd_ps(splat(kd[0]), dr[u], splat(a[0])));
-        rgb[1][u] = _mm512_fmadd_ps(splat(ks[1]), sg[u], _mm512_fmadd_ps(splat(kd[1]), dg[u], splat(a[1])));
-        rgb[2][u] = _mm512_fmadd_ps(splat(ks[2]), sb[u], _mm512_fmadd_ps(splat(kd[2]), db[u], splat(a[2])));
     }
     (rgb, fine)
 }
@@ -331,7 +324,9 @@ fn run<K: PowerKernel, const P: u8>(
     for p in scene.prepared.iter().take(scene.lights.len()) {
         if let Prepared::Directional { l, e, half } = *p {
             let (s, inv) = half.unwrap_or((Vec3::ZERO, 0.0));
-            dirs[count] = Dir { l: l.into(), h: (s * inv).into(), lv: l.dot(v), e: [e.r, e.g, e.b] };
+            let (ed, es) = (scene.diffuse * e, scene.specular * e);
+            dirs[count] =
+                Dir { l: l.into(), h: (s * inv).into(), lv: l.dot(v), ed: [ed.r, ed.g, ed.b], es: [es.r, es.g, es.b] };
             count += 1;
         }
     }
@@ -339,8 +334,6 @@ fn run<K: PowerKernel, const P: u8>(
     let ctx = Ctx {
         dirs: &dirs[..count],
         ambient: rgb(scene.ambient),
-        diffuse: rgb(scene.diffuse),
-        specular: rgb(scene.specular),
         specular_on: scene.specular_on,
         phong: scene.phong,
         v: v.into(),
@@ -378,11 +371,15 @@ fn whole_steps<K: PowerKernel, const P: u8>(
     scene: &Scene<'_>,
     kernel: &K,
     normals: Soa3<'_>,
-    mut out: SoaRgbMut<'_>,
+    out: SoaRgbMut<'_>,
 ) {
     let zero = _mm512_setzero_ps();
+    // All six slices cut to one length, so the compiler can drop the bounds checks.
+    let len = out.r.len();
+    let normals = Soa3 { x: &normals.x[..len], y: &normals.y[..len], z: &normals.z[..len] };
+    let mut out = SoaRgbMut { r: &mut out.r[..len], g: &mut out.g[..len], b: &mut out.b[..len] };
     let mut at = 0;
-    while at + STEP <= out.r.len() {
+    while at + STEP <= len {
         let mut n = [[zero; U]; 3];
         for u in 0..U {
             let i = at + u * W;
