@@ -24,20 +24,20 @@
 //! padded and goes through the same code, so each sample's result depends on its own inputs
 //! only, never on where a slice is split (`tests/threads.rs` checks that bit for bit).
 //!
-//! Safe code only: the intrinsics used take no pointers, which makes them safe to call in a
-//! function compiled with the features they need (Rust ≥ 1.87), and `bytemuck` casts between
-//! `[f32; 16]` and `__m512`.
+//! Safe code only: the intrinsics are called through [`pulp`]'s `V4` token, whose methods are
+//! safe because the token can only exist on a CPU with AVX-512 (`V4::try_new` detects it at
+//! run time, or at compile time without `std`), and `V4::vectorize` compiles the loop with
+//! those features enabled, in a default build and under `-C target-cpu=native` alike;
+//! `bytemuck` (re-exported by pulp) casts between `[f32; 16]` and `__m512`. Every function
+//! here is `#[inline(always)]` so that it is compiled inside that context.
 
 #![allow(clippy::needless_range_loop, reason = "the loops over U index several register arrays in step")]
 
-use core::arch::x86_64::{
-    __m512, __m512d, _CMP_GE_OQ, _CMP_GT_OQ, _CMP_LT_OQ, _mm512_castps256_ps512, _mm512_castps512_ps256,
-    _mm512_cmp_ps_mask, _mm512_cvtpd_ps, _mm512_cvtps_pd, _mm512_extractf32x8_ps, _mm512_fmadd_ps, _mm512_fmsub_ps,
-    _mm512_fnmadd_ps, _mm512_insertf32x8, _mm512_maskz_min_ps, _mm512_maskz_mov_ps, _mm512_max_ps, _mm512_min_ps,
-    _mm512_mul_pd, _mm512_mul_ps, _mm512_rsqrt14_ps, _mm512_set1_ps, _mm512_setzero_ps,
-};
+use core::arch::x86_64::{__m512, __m512d, _CMP_GE_OQ, _CMP_GT_OQ, _CMP_LT_OQ};
 
-use bytemuck::cast;
+use pulp::bytemuck::cast;
+use pulp::x86::V4;
+
 use glam::Vec3;
 
 use super::simd::{Prepared, Scene, TINY, blocks};
@@ -77,61 +77,80 @@ struct Dir {
 
 const OFF: Dir = Dir { l: [0.0; 3], h: [0.0; 3], lv: 0.0, ed: [0.0; 3], es: [0.0; 3] };
 
-/// Shades a uniform scene (`scene.uniform`) with `kernel`: the dispatched entry point.
-#[target_feature(enable = "avx512f,avx512dq,fma")]
-pub(super) fn uniform<K: PowerKernel>(scene: &Scene<'_>, kernel: &K, normals: Soa3<'_>, out: SoaRgbMut<'_>) {
+/// Shades a uniform scene (`scene.uniform`) with `kernel`, on a CPU with AVX-512 (the
+/// token proves it).
+pub(super) fn uniform<K: PowerKernel>(simd: V4, scene: &Scene<'_>, kernel: &K, normals: Soa3<'_>, out: SoaRgbMut<'_>) {
     match kernel.shape() {
-        Shape::Integer { n, below } => run::<K, POW_INTEGER>(scene, kernel, (n, below), normals, out),
-        Shape::IntegerWide { n, below } => run::<K, POW_INTEGER_WIDE>(scene, kernel, (n, below), normals, out),
-        Shape::Opaque => run::<K, POW_OPAQUE>(scene, kernel, (0, 0.0), normals, out),
+        Shape::Integer { n, below } => run::<K, POW_INTEGER>(simd, scene, kernel, (n, below), normals, out),
+        Shape::IntegerWide { n, below } => run::<K, POW_INTEGER_WIDE>(simd, scene, kernel, (n, below), normals, out),
+        Shape::Opaque => run::<K, POW_OPAQUE>(simd, scene, kernel, (0, 0.0), normals, out),
     }
 }
 
-#[target_feature(enable = "avx512f")]
-#[inline]
+/// One call of [`whole_steps`], run by `V4::vectorize` with the AVX-512 features enabled
+/// (everything it calls is `#[inline(always)]`, so all of it is compiled for them; each
+/// `(K, P)` gets one copy of the loop).
+struct Steps<'a, 'c, 'n, 'o, K, const P: u8> {
+    simd: V4,
+    ctx: &'a Ctx<'c>,
+    scene: &'a Scene<'c>,
+    kernel: &'a K,
+    normals: Soa3<'n>,
+    out: SoaRgbMut<'o>,
+}
+
+impl<K: PowerKernel, const P: u8> pulp::NullaryFnOnce for Steps<'_, '_, '_, '_, K, P> {
+    type Output = ();
+    #[inline(always)]
+    fn call(self) {
+        whole_steps::<K, P>(self.simd, self.ctx, self.scene, self.kernel, self.normals, self.out);
+    }
+}
+
+#[inline(always)]
 fn load(s: &[f32]) -> __m512 {
     let a: [f32; W] = s[..W].try_into().unwrap_or([0.0; W]);
     cast(a)
 }
 
-#[target_feature(enable = "avx512f")]
-#[inline]
+#[inline(always)]
 fn store(s: &mut [f32], v: __m512) {
     s[..W].copy_from_slice(&cast::<__m512, [f32; W]>(v));
 }
 
-#[target_feature(enable = "avx512f")]
-#[inline]
-fn splat(x: f32) -> __m512 {
-    _mm512_set1_ps(x)
+#[inline(always)]
+fn splat(simd: V4, x: f32) -> __m512 {
+    simd.avx512f._mm512_set1_ps(x)
 }
 
 /// `a·x + b·y + c·z` per lane.
-#[target_feature(enable = "avx512f")]
-#[inline]
-fn dot(x: __m512, y: __m512, z: __m512, d: [f32; 3]) -> __m512 {
-    _mm512_fmadd_ps(x, splat(d[0]), _mm512_fmadd_ps(y, splat(d[1]), _mm512_mul_ps(z, splat(d[2]))))
+#[inline(always)]
+fn dot(simd: V4, x: __m512, y: __m512, z: __m512, d: [f32; 3]) -> __m512 {
+    simd.avx512f._mm512_fmadd_ps(
+        x,
+        splat(simd, d[0]),
+        simd.avx512f._mm512_fmadd_ps(y, splat(simd, d[1]), simd.avx512f._mm512_mul_ps(z, splat(simd, d[2]))),
+    )
 }
 
 /// `x^n` by repeated squaring over the bits of `n`, `x` already clamped: the multiplication
 /// by 1 for the lowest set bit is skipped.
-#[target_feature(enable = "avx512f")]
-#[inline]
-fn square_and_multiply(mut c: V, n: u32) -> V {
-    let mut acc = [splat(1.0); U];
+#[inline(always)]
+fn square_and_multiply(simd: V4, mut c: V, n: u32) -> V {
+    let mut acc = [splat(simd, 1.0); U];
     let mut first = true;
     let mut m = n;
     while m != 0 {
         if m & 1 != 0 {
             for u in 0..U {
-                acc[u] = if first { c[u] } else { _mm512_mul_ps(acc[u], c[u]) };
+                acc[u] = if first { c[u] } else { simd.avx512f._mm512_mul_ps(acc[u], c[u]) };
             }
             first = false;
         }
         m >>= 1;
         if m != 0 {
             for u in 0..U {
-                c[u] = _mm512_mul_ps(c[u], c[u]);
+                c[u] = simd.avx512f._mm512_mul_ps(c[u], c[u]);
             }
         }
     }
@@ -139,14 +158,13 @@ fn square_and_multiply(mut c: V, n: u32) -> V {
 }
 
 /// The same in f64: each register widened to two, squared and multiplied, rounded once.
-#[target_feature(enable = "avx512f,avx512dq")]
-#[inline]
-fn square_and_multiply_wide(c: V, n: u32) -> V {
-    let mut lo: [__m512d; U] = [_mm512_cvtps_pd(_mm512_castps512_ps256(c[0])); U];
+#[inline(always)]
+fn square_and_multiply_wide(simd: V4, c: V, n: u32) -> V {
+    let mut lo: [__m512d; U] = [simd.avx512f._mm512_cvtps_pd(simd.avx512f._mm512_castps512_ps256(c[0])); U];
     let mut hi: [__m512d; U] = lo;
     for u in 0..U {
-        lo[u] = _mm512_cvtps_pd(_mm512_castps512_ps256(c[u]));
-        hi[u] = _mm512_cvtps_pd(_mm512_extractf32x8_ps::<1>(c[u]));
+        lo[u] = simd.avx512f._mm512_cvtps_pd(simd.avx512f._mm512_castps512_ps256(c[u]));
+        hi[u] = simd.avx512f._mm512_cvtps_pd(simd.avx512dq._mm512_extractf32x8_ps::<1>(c[u]));
     }
     let mut acc_lo = lo;
     let mut acc_hi = hi;
@@ -158,8 +176,8 @@ fn square_and_multiply_wide(c: V, n: u32) -> V {
                 if first {
                     (acc_lo[u], acc_hi[u]) = (lo[u], hi[u]);
                 } else {
-                    acc_lo[u] = _mm512_mul_pd(acc_lo[u], lo[u]);
-                    acc_hi[u] = _mm512_mul_pd(acc_hi[u], hi[u]);
+                    acc_lo[u] = simd.avx512f._mm512_mul_pd(acc_lo[u], lo[u]);
+                    acc_hi[u] = simd.avx512f._mm512_mul_pd(acc_hi[u], hi[u]);
                 }
             }
             first = false;
@@ -167,26 +185,28 @@ fn square_and_multiply_wide(c: V, n: u32) -> V {
         m >>= 1;
         if m != 0 {
             for u in 0..U {
-                lo[u] = _mm512_mul_pd(lo[u], lo[u]);
-                hi[u] = _mm512_mul_pd(hi[u], hi[u]);
+                lo[u] = simd.avx512f._mm512_mul_pd(lo[u], lo[u]);
+                hi[u] = simd.avx512f._mm512_mul_pd(hi[u], hi[u]);
             }
         }
     }
     let mut r = c;
     for u in 0..U {
         r[u] = if first {
-            splat(1.0) // n = 0
+            splat(simd, 1.0) // n = 0
         } else {
-            _mm512_insertf32x8::<1>(_mm512_castps256_ps512(_mm512_cvtpd_ps(acc_lo[u])), _mm512_cvtpd_ps(acc_hi[u]))
+            simd.avx512dq._mm512_insertf32x8::<1>(
+                simd.avx512f._mm512_castps256_ps512(simd.avx512f._mm512_cvtpd_ps(acc_lo[u])),
+                simd.avx512f._mm512_cvtpd_ps(acc_hi[u]),
+            )
         };
     }
     r
 }
 
 /// `clamp(x, 0, 1)^n` for the kernel selected by `P` (finite `x`).
-#[target_feature(enable = "avx512f,avx512dq,fma")]
-#[inline]
-fn pow<K: PowerKernel, const P: u8>(kernel: &K, (n, below): (u32, f32), x: V) -> V {
+#[inline(always)]
+fn pow<K: PowerKernel, const P: u8>(simd: V4, kernel: &K, (n, below): (u32, f32), x: V) -> V {
     if P == POW_OPAQUE {
         let mut r = x;
         for u in 0..U {
@@ -200,10 +220,10 @@ fn pow<K: PowerKernel, const P: u8>(kernel: &K, (n, below): (u32, f32), x: V) ->
     // below = 0 and the result is 1 whatever the base.
     let mut c = x;
     for u in 0..U {
-        let keep = _mm512_cmp_ps_mask::<_CMP_GE_OQ>(x[u], splat(below));
-        c[u] = _mm512_maskz_min_ps(keep, x[u], splat(1.0));
+        let keep = simd.avx512f._mm512_cmp_ps_mask::<_CMP_GE_OQ>(x[u], splat(simd, below));
+        c[u] = simd.avx512f._mm512_maskz_min_ps(keep, x[u], splat(simd, 1.0));
     }
-    if P == POW_INTEGER { square_and_multiply(c, n) } else { square_and_multiply_wide(c, n) }
+    if P == POW_INTEGER { square_and_multiply(simd, c, n) } else { square_and_multiply_wide(simd, c, n) }
 }
 
 /// The sub-slices `at..at + len` of the inputs and outputs.
@@ -229,55 +249,65 @@ struct Ctx<'d> {
 /// normal was ordinary (`TINY ≤ ‖N‖² < ∞`); the other lanes hold garbage and are redone by
 /// the caller. Each lane's result depends on that lane's normal alone, so results do not
 /// depend on where a slice is split.
-#[target_feature(enable = "avx512f,avx512dq,fma")]
-#[inline]
-fn block<K: PowerKernel, const P: u8>(ctx: &Ctx<'_>, kernel: &K, [nx, ny, nz]: [V; 3]) -> ([V; 3], [u16; U]) {
-    let zero = _mm512_setzero_ps();
+#[inline(always)]
+fn block<K: PowerKernel, const P: u8>(simd: V4, ctx: &Ctx<'_>, kernel: &K, [nx, ny, nz]: [V; 3]) -> ([V; 3], [u16; U]) {
+    let zero = simd.avx512f._mm512_setzero_ps();
     let mut inv = [zero; U];
     let mut fine = [0; U];
     for u in 0..U {
-        let l2 = _mm512_fmadd_ps(nx[u], nx[u], _mm512_fmadd_ps(ny[u], ny[u], _mm512_mul_ps(nz[u], nz[u])));
+        let l2 = simd.avx512f._mm512_fmadd_ps(
+            nx[u],
+            nx[u],
+            simd.avx512f._mm512_fmadd_ps(ny[u], ny[u], simd.avx512f._mm512_mul_ps(nz[u], nz[u])),
+        );
         // TINY ≤ ‖N‖² < ∞ (false for NaN); the other lanes go to the portable loop.
-        fine[u] = _mm512_cmp_ps_mask::<_CMP_GE_OQ>(l2, splat(TINY))
-            & _mm512_cmp_ps_mask::<_CMP_LT_OQ>(l2, splat(f32::INFINITY));
-        let y = _mm512_rsqrt14_ps(l2);
-        let h = _mm512_mul_ps(l2, splat(0.5));
-        inv[u] = _mm512_mul_ps(y, _mm512_fnmadd_ps(_mm512_mul_ps(h, y), y, splat(1.5)));
+        fine[u] = simd.avx512f._mm512_cmp_ps_mask::<_CMP_GE_OQ>(l2, splat(simd, TINY))
+            & simd.avx512f._mm512_cmp_ps_mask::<_CMP_LT_OQ>(l2, splat(simd, f32::INFINITY));
+        let y = simd.avx512f._mm512_rsqrt14_ps(l2);
+        let h = simd.avx512f._mm512_mul_ps(l2, splat(simd, 0.5));
+        inv[u] = simd
+            .avx512f
+            ._mm512_mul_ps(y, simd.avx512f._mm512_fnmadd_ps(simd.avx512f._mm512_mul_ps(h, y), y, splat(simd, 1.5)));
     }
     let mut ndv = [zero; U];
     if ctx.specular_on && ctx.phong {
         for u in 0..U {
-            ndv[u] = _mm512_mul_ps(dot(nx[u], ny[u], nz[u], ctx.v), inv[u]);
+            ndv[u] = simd.avx512f._mm512_mul_ps(dot(simd, nx[u], ny[u], nz[u], ctx.v), inv[u]);
         }
     }
     // Accumulated straight into the output, from the ambient term: `kd` and `ks` are folded
     // into each light's weights, so a light costs 6 FMAs and no final pass is needed.
-    let mut rgb = [[splat(ctx.ambient[0]); U], [splat(ctx.ambient[1]); U], [splat(ctx.ambient[2]); U]];
+    let mut rgb =
+        [[splat(simd, ctx.ambient[0]); U], [splat(simd, ctx.ambient[1]); U], [splat(simd, ctx.ambient[2]); U]];
     for d in ctx.dirs {
         let mut ndl = [zero; U];
         let mut base = [zero; U];
         for u in 0..U {
-            ndl[u] = _mm512_mul_ps(dot(nx[u], ny[u], nz[u], d.l), inv[u]);
-            let c = _mm512_min_ps(_mm512_max_ps(ndl[u], zero), splat(1.0));
+            ndl[u] = simd.avx512f._mm512_mul_ps(dot(simd, nx[u], ny[u], nz[u], d.l), inv[u]);
+            let c = simd.avx512f._mm512_min_ps(simd.avx512f._mm512_max_ps(ndl[u], zero), splat(simd, 1.0));
             for (ch, w) in rgb.iter_mut().zip(d.ed) {
-                ch[u] = _mm512_fmadd_ps(splat(w), c, ch[u]);
+                ch[u] = simd.avx512f._mm512_fmadd_ps(splat(simd, w), c, ch[u]);
             }
             if ctx.specular_on {
                 base[u] = if ctx.phong {
-                    _mm512_fmsub_ps(_mm512_mul_ps(ndl[u], splat(2.0)), ndv[u], splat(d.lv))
+                    simd.avx512f._mm512_fmsub_ps(
+                        simd.avx512f._mm512_mul_ps(ndl[u], splat(simd, 2.0)),
+                        ndv[u],
+                        splat(simd, d.lv),
+                    )
                 } else {
-                    _mm512_mul_ps(dot(nx[u], ny[u], nz[u], d.h), inv[u])
+                    simd.avx512f._mm512_mul_ps(dot(simd, nx[u], ny[u], nz[u], d.h), inv[u])
                 };
             }
         }
         if ctx.specular_on {
-            let p = pow::<K, P>(kernel, ctx.pw, base);
+            let p = pow::<K, P>(simd, kernel, ctx.pw, base);
             for u in 0..U {
                 // The gate: no highlight where N·L ≤ 0.
-                let lit = _mm512_cmp_ps_mask::<_CMP_GT_OQ>(ndl[u], zero);
-                let p = _mm512_maskz_mov_ps(lit, p[u]);
+                let lit = simd.avx512f._mm512_cmp_ps_mask::<_CMP_GT_OQ>(ndl[u], zero);
+                let p = simd.avx512f._mm512_maskz_mov_ps(lit, p[u]);
                 for (ch, w) in rgb.iter_mut().zip(d.es) {
-                    ch[u] = _mm512_fmadd_ps(splat(w), p, ch[u]);
+                    ch[u] = simd.avx512f._mm512_fmadd_ps(splat(simd, w), p, ch[u]);
                 }
             }
         }
@@ -306,9 +336,10 @@ fn redo_odd<K: PowerKernel>(
     }
 }
 
-#[target_feature(enable = "avx512f,avx512dq,fma")]
-#[inline]
+#[inline(always)]
+/// Prepares the lights once, then runs the loop over the whole blocks and the padded tail.
 fn run<K: PowerKernel, const P: u8>(
+    simd: V4,
     scene: &Scene<'_>,
     kernel: &K,
     pw: (u32, f32),
@@ -342,7 +373,7 @@ fn run<K: PowerKernel, const P: u8>(
     let total = out.r.len();
     let full = total - total % STEP;
     let (n, o) = part(normals, &mut out, 0, full);
-    whole_steps::<K, P>(&ctx, scene, kernel, n, o);
+    simd.vectorize(Steps::<K, P> { simd, ctx: &ctx, scene, kernel, normals: n, out: o });
     let rest = total - full;
     if rest > 0 {
         // The tail through the same code, padded with N = +z (an ordinary normal).
@@ -351,13 +382,14 @@ fn run<K: PowerKernel, const P: u8>(
         n[1][..rest].copy_from_slice(&normals.y[full..]);
         n[2][..rest].copy_from_slice(&normals.z[full..]);
         let [mut r, mut g, mut b] = [[0.0_f32; STEP]; 3];
-        whole_steps::<K, P>(
-            &ctx,
+        simd.vectorize(Steps::<K, P> {
+            simd,
+            ctx: &ctx,
             scene,
             kernel,
-            Soa3 { x: &n[0], y: &n[1], z: &n[2] },
-            SoaRgbMut { r: &mut r, g: &mut g, b: &mut b },
-        );
+            normals: Soa3 { x: &n[0], y: &n[1], z: &n[2] },
+            out: SoaRgbMut { r: &mut r, g: &mut g, b: &mut b },
+        });
         out.r[full..].copy_from_slice(&r[..rest]);
         out.g[full..].copy_from_slice(&g[..rest]);
         out.b[full..].copy_from_slice(&b[..rest]);
@@ -365,15 +397,16 @@ fn run<K: PowerKernel, const P: u8>(
 }
 
 /// The loop over a multiple of `STEP` samples.
-#[target_feature(enable = "avx512f,avx512dq,fma")]
+#[inline(always)]
 fn whole_steps<K: PowerKernel, const P: u8>(
+    simd: V4,
     ctx: &Ctx<'_>,
     scene: &Scene<'_>,
     kernel: &K,
     normals: Soa3<'_>,
     out: SoaRgbMut<'_>,
 ) {
-    let zero = _mm512_setzero_ps();
+    let zero = simd.avx512f._mm512_setzero_ps();
     // All six slices cut to one length, so the compiler can drop the bounds checks.
     let len = out.r.len();
     let normals = Soa3 { x: &normals.x[..len], y: &normals.y[..len], z: &normals.z[..len] };
@@ -387,7 +420,7 @@ fn whole_steps<K: PowerKernel, const P: u8>(
             n[1][u] = load(&normals.y[i..]);
             n[2][u] = load(&normals.z[i..]);
         }
-        let (o, fine) = block::<K, P>(ctx, kernel, n);
+        let (o, fine) = block::<K, P>(simd, ctx, kernel, n);
         for u in 0..U {
             let i = at + u * W;
             store(&mut out.r[i..], o[0][u]);

@@ -542,33 +542,6 @@ fn dispatch<K: PowerKernel>(
     positions: Option<Soa3<'_>>,
     out: SoaRgbMut<'_>,
 ) {
-    // Uniform scenes on AVX-512 go to the hand-written loop. `hand_written` exists in two
-    // forms, one per kind of clone; the AVX-512 one is compiled with the features the loop
-    // needs, and this clone has them too, so calling it is safe.
-    #[multiversion::target::target_cfg(all(target_arch = "x86_64", target_feature = "avx512f"))]
-    #[target_feature(enable = "avx512f,avx512dq,fma")]
-    fn hand_written<'o, K: PowerKernel>(
-        scene: &Scene<'_>,
-        kernel: &K,
-        normals: Soa3<'_>,
-        out: SoaRgbMut<'o>,
-    ) -> Option<SoaRgbMut<'o>> {
-        if !scene.uniform {
-            return Some(out);
-        }
-        super::avx512::uniform(scene, kernel, normals, out);
-        None
-    }
-    #[multiversion::target::target_cfg(not(all(target_arch = "x86_64", target_feature = "avx512f")))]
-    fn hand_written<'o, K: PowerKernel>(
-        _: &Scene<'_>,
-        _: &K,
-        _: Soa3<'_>,
-        out: SoaRgbMut<'o>,
-    ) -> Option<SoaRgbMut<'o>> {
-        Some(out)
-    }
-    let Some(out) = hand_written(scene, kernel, normals, out) else { return };
     if multiversion::target::target_cfg_f!(target_feature = "fma") {
         blocks::<K, true>(scene, kernel, normals, positions, out);
     } else {
@@ -584,5 +557,13 @@ pub(super) fn run<K: PowerKernel>(
     positions: Option<Soa3<'_>>,
     out: SoaRgbMut<'_>,
 ) {
+    // Uniform scenes on AVX-512 take the hand-written loop.
+    #[cfg(target_arch = "x86_64")]
+    if scene.uniform
+        && let Some(simd) = pulp::x86::V4::try_new()
+    {
+        super::avx512::uniform(simd, scene, kernel, normals, out);
+        return;
+    }
     dispatch(scene, kernel, normals, positions, out);
 }
