@@ -23,7 +23,7 @@ mod scenario;
 #[path = "common/text.rs"]
 mod text;
 
-use phong::batch::{Soa3, SoaRgbMut};
+use phong::batch::{Loop, Soa3, SoaRgbMut};
 use phong::power::{Kernel, PowerKernel, Precision, pow_slice};
 use phong::shading::{Scheme, Triangle};
 use phong::{Lighting, Rgb};
@@ -315,11 +315,21 @@ fn batch_table(opts: &Opts) -> std::io::Result<()> {
         }));
         for (name, k) in tiers.iter().chain(&extra) {
             names.push(name.clone());
-            runs.push(batch_run(Lighting::new(AMBIENT, &one, VIEWER), *k, m, n, out, reps));
+            runs.push(batch_run(Loop::Auto, Lighting::new(AMBIENT, &one, VIEWER), *k, m, n, out, reps));
+        }
+        // The same tile on the other loops this machine can run: the hand-written AVX2 one
+        // and the auto-vectorised one (what CPUs without AVX-512, resp. scenes with point
+        // lights or a local viewer, get).
+        for p in [Precision::Srgb8, Precision::F32Reference] {
+            for (which, what) in [(Loop::Avx2, "AVX2 loop"), (Loop::Portable, "portable loop")] {
+                names.push(format!("batch {p:?}, {what}"));
+                runs.push(batch_run(which, Lighting::new(AMBIENT, &one, VIEWER), p.kernel(shininess), m, n, out, reps));
+            }
         }
         for ls in &light_sets {
             names.push(format!("batch Srgb8, {} lights", ls.len()));
             runs.push(batch_run(
+                Loop::Auto,
                 Lighting::new(AMBIENT, ls, VIEWER),
                 Precision::Srgb8.kernel(shininess),
                 m,
@@ -344,6 +354,7 @@ type Out<'a> = std::cell::RefCell<&'a mut [Vec<f32>; 3]>;
 
 /// One timed candidate: `reps` batch calls over the tile.
 fn batch_run<'a>(
+    which: Loop,
     scene: Lighting<'a>,
     k: Kernel,
     m: &'a phong::Material,
@@ -355,7 +366,8 @@ fn batch_run<'a>(
         timed(reps, || {
             let mut o = out.borrow_mut();
             let [r, g, b] = &mut **o;
-            phong::batch::shade_kernel(
+            phong::batch::shade_on(
+                which,
                 &scene,
                 m,
                 &k,

@@ -5,7 +5,7 @@
 //! normals, lengths that are not multiples of the 16-lane block.
 
 use glam::Vec3;
-use phong::batch::{BatchError, Soa3, SoaRgbMut, shade, shade_at, shade_kernel};
+use phong::batch::{BatchError, Loop, Soa3, SoaRgbMut, shade, shade_at, shade_kernel, shade_on};
 use phong::power::{Kernel, PowerKernel, Precision};
 use phong::{Light, Lighting, Lobe, Material, Rgb, Viewer};
 
@@ -66,10 +66,17 @@ fn soa(v: &[Vec<f32>; 3]) -> Soa3<'_> {
 }
 
 fn check(c: &Case, k: &Kernel) {
+    check_on(c, k, Loop::Auto);
+}
+
+/// `check` on a chosen loop; `false` if that loop is not available here (then nothing is
+/// checked beyond what `Loop::Auto` covers).
+fn check_on(c: &Case, k: &Kernel, which: Loop) -> bool {
     let len = c.normals[0].len();
     let scene = Lighting::new(Rgb::splat(0.2), &c.lights, c.viewer);
     let (mut r, mut g, mut b) = (vec![0.0; len], vec![0.0; len], vec![0.0; len]);
-    shade_kernel(
+    let ran = shade_on(
+        which,
         &scene,
         &c.material,
         k,
@@ -92,7 +99,7 @@ fn check(c: &Case, k: &Kernel) {
         let d = (got - want).abs().max_channel();
         assert!(
             d <= tol,
-            "{} n = {n}, sample {i}: normal {nn:?}, position {p:?}, lights {:?}, viewer {:?}, lobe {:?}: \
+            "{} n = {n}, {which:?} loop, sample {i}: normal {nn:?}, position {p:?}, lights {:?}, viewer {:?}, lobe {:?}: \
              batch {got:?}, scalar {want:?}, |diff| {d:e} > {tol:e}",
             k.name(),
             c.lights,
@@ -100,6 +107,7 @@ fn check(c: &Case, k: &Kernel) {
             c.material.lobe()
         );
     }
+    ran
 }
 
 #[test]
@@ -125,6 +133,7 @@ fn batch_equals_scalar_for_every_kernel_lobe_and_viewer() {
 #[test]
 fn uniform_scenes_every_kernel_lobe_and_light_count() {
     let mut rng = Rng(0x0005_eed0_fa11);
+    let mut ran_avx2 = false;
     for (n_lights, len) in [(1, 32), (1, 100), (2, 64), (3, 95), (8, 161), (16, 70)] {
         for lobe in [Lobe::BlinnPhong, Lobe::Phong] {
             for shininess in [0.0, 1.0, 5.0, 50.0, 128.0, 1000.0, 37.5] {
@@ -149,10 +158,17 @@ fn uniform_scenes_every_kernel_lobe_and_light_count() {
                     }
                 }
                 for k in Kernel::every(shininess) {
-                    check(&c, &k);
+                    // The best loop here (AVX-512 on the development machine), the AVX2 one
+                    // (run wherever the CPU has AVX2, which AVX-512 CPUs do) and the portable one.
+                    for which in [Loop::Auto, Loop::Avx2, Loop::Portable] {
+                        ran_avx2 |= check_on(&c, &k, which) && which == Loop::Avx2;
+                    }
                 }
             }
         }
+    }
+    if !ran_avx2 {
+        eprintln!("note: this CPU has no AVX2 + FMA; the AVX2 loop was not checked");
     }
 }
 
@@ -172,22 +188,23 @@ fn uniform_scenes_odd_normals_inside_blocks() {
     x[40] = f32::NAN;
     (x[41], z[41]) = (1e30, 3e30); // ‖N‖² overflows
     (x[70], z[70]) = (1e-30, 3e-30); // ‖N‖² underflows
-    for p in Precision::ALL {
+    let every_loop = Precision::ALL.into_iter().flat_map(|p| [Loop::Auto, Loop::Avx2, Loop::Portable].map(|w| (p, w)));
+    for (p, which) in every_loop {
         let (mut r, mut g, mut b) = (vec![0.0; len], vec![0.0; len], vec![0.0; len]);
-        let k =
-            shade_at(&scene, &m, p, Soa3 { x: &x, y: &y, z: &z }, None, SoaRgbMut { r: &mut r, g: &mut g, b: &mut b })
-                .unwrap();
-        assert_eq!(r[3], 0.25, "{p:?}: zero normal gave {}", r[3]);
-        assert!(r[40].is_nan() && g[40].is_nan() && b[40].is_nan(), "{p:?}: NaN normal gave {}", r[40]);
+        let k = p.kernel(m.shininess());
+        let out = SoaRgbMut { r: &mut r, g: &mut g, b: &mut b };
+        shade_on(which, &scene, &m, &k, Soa3 { x: &x, y: &y, z: &z }, None, out).unwrap();
+        assert_eq!(r[3], 0.25, "{p:?} {which:?}: zero normal gave {}", r[3]);
+        assert!(r[40].is_nan() && g[40].is_nan() && b[40].is_nan(), "{p:?} {which:?}: NaN normal gave {}", r[40]);
         let want = scene.shade_with(&k, &m, Vec3::ZERO, Vec3::new(1.0, 0.0, 3.0).normalize());
         for i in [41, 70] {
             let d = (Rgb::new(r[i], g[i], b[i]) - want).abs().max_channel();
-            assert!(d <= 2e-5, "{p:?}: sample {i} gave {:?}, scalar {want:?}", Rgb::new(r[i], g[i], b[i]));
+            assert!(d <= 2e-5, "{p:?} {which:?}: sample {i} gave {:?}, scalar {want:?}", Rgb::new(r[i], g[i], b[i]));
         }
         let want = scene.shade_with(&k, &m, Vec3::ZERO, Vec3::new(0.1, 0.0, 1.0).normalize());
         for i in (0..len).filter(|i| ![3, 40, 41, 70].contains(i)) {
             let d = (Rgb::new(r[i], g[i], b[i]) - want).abs().max_channel();
-            assert!(d <= 2e-5, "{p:?}: sample {i} gave {:?}, scalar {want:?}", Rgb::new(r[i], g[i], b[i]));
+            assert!(d <= 2e-5, "{p:?} {which:?}: sample {i} gave {:?}, scalar {want:?}", Rgb::new(r[i], g[i], b[i]));
         }
     }
 }

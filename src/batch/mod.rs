@@ -36,8 +36,10 @@
 //! the light's energy).
 
 #[cfg(target_arch = "x86_64")]
-mod avx512;
+mod isa;
 mod simd;
+#[cfg(target_arch = "x86_64")]
+mod uniform;
 
 use crate::power::{Kernel, PowerKernel, Precision};
 use crate::{Lighting, Material};
@@ -183,6 +185,34 @@ pub fn shade<K: PowerKernel>(
     positions: Option<Soa3<'_>>,
     out: SoaRgbMut<'_>,
 ) -> Result<(), BatchError> {
+    shade_on(Loop::Auto, lighting, material, kernel, normals, positions, out).map(|_| ())
+}
+
+/// Which loop the batch path runs: for benchmarks and tests that compare them on one machine
+/// (not part of the stable API).
+#[doc(hidden)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Loop {
+    /// The best for this CPU and scene (what [`shade`] runs).
+    Auto,
+    /// The auto-vectorised block loop, even where a hand-written one applies.
+    Portable,
+    /// The hand-written loop on AVX2 + FMA, even where AVX-512 is available.
+    Avx2,
+}
+
+/// [`shade`] on a chosen [`Loop`]; `Ok(false)` (after shading with [`Loop::Auto`]) if that
+/// loop is not available for this CPU or scene (not part of the stable API).
+#[doc(hidden)]
+pub fn shade_on<K: PowerKernel>(
+    which: Loop,
+    lighting: &Lighting<'_>,
+    material: &Material,
+    kernel: &K,
+    normals: Soa3<'_>,
+    positions: Option<Soa3<'_>>,
+    out: SoaRgbMut<'_>,
+) -> Result<bool, BatchError> {
     let len = normals.len().ok_or(BatchError::LengthMismatch)?;
     if out.len() != Some(len) {
         return Err(BatchError::LengthMismatch);
@@ -196,8 +226,7 @@ pub fn shade<K: PowerKernel>(
     if scene.needs_positions() && positions.is_none() {
         return Err(BatchError::PositionsRequired);
     }
-    simd::run(&scene, kernel, normals, positions, out);
-    Ok(())
+    Ok(simd::run(which, &scene, kernel, normals, positions, out))
 }
 
 /// [`shade`] with the kernel chosen by the output precision: the cheapest kernel meeting

@@ -549,21 +549,35 @@ fn dispatch<K: PowerKernel>(
     }
 }
 
-/// Runs the dispatched block loop (lengths already checked by the caller).
+/// Runs the loop `which` asks for, or the best one (lengths already checked by the caller);
+/// `false` if `which` was not available and the best one ran instead.
 pub(super) fn run<K: PowerKernel>(
+    which: super::Loop,
     scene: &Scene<'_>,
     kernel: &K,
     normals: Soa3<'_>,
     positions: Option<Soa3<'_>>,
     out: SoaRgbMut<'_>,
-) {
-    // Uniform scenes on AVX-512 take the hand-written loop.
+) -> bool {
+    use super::Loop;
+    // Uniform scenes on AVX-512 or AVX2 + FMA take the hand-written loop, two registers of
+    // samples per iteration on both (measured best; see docs/performance.md).
     #[cfg(target_arch = "x86_64")]
-    if scene.uniform
-        && let Some(simd) = pulp::x86::V4::try_new()
-    {
-        super::avx512::uniform(simd, scene, kernel, normals, out);
-        return;
+    if scene.uniform && which != Loop::Portable {
+        if which == Loop::Auto
+            && let Some(v4) = pulp::x86::V4::try_new()
+        {
+            super::uniform::uniform::<_, 2, K>(v4, scene, kernel, normals, out);
+            return true;
+        }
+        if let Some(v3) = pulp::x86::V3::try_new() {
+            super::uniform::uniform::<_, 2, K>(v3, scene, kernel, normals, out);
+            return true;
+        }
     }
     dispatch(scene, kernel, normals, positions, out);
+    match which {
+        Loop::Auto | Loop::Portable => true,
+        Loop::Avx2 => false,
+    }
 }
