@@ -5,7 +5,7 @@
 //! normals, lengths that are not multiples of the 16-lane block.
 
 use glam::Vec3;
-use phong::batch::{BatchError, Loop, Soa3, SoaRgbMut, shade, shade_at, shade_kernel, shade_on};
+use phong::batch::{BatchError, Loop, Soa3, SoaRgbMut, shade, shade_at, shade_on};
 use phong::power::{Kernel, PowerKernel, Precision};
 use phong::{Light, Lighting, Lobe, Material, Rgb, Viewer};
 
