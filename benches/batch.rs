@@ -5,6 +5,9 @@
 //! by itself and reported through `iter_custom`); 1 to 16 lights; and a 16 M-sample
 //! streaming run against the memory floor.
 //!
+//! The hand-written AVX-512 and AVX2 loops are also timed beside the auto-vectorised
+//! (portable) loop they replace, through the hidden `batch::shade_on`.
+//!
 //! `cargo bench --bench batch`. The ratio table in `docs/performance.md` comes from
 //! `cargo run --release --example tradeoff`, which interleaves the same candidates.
 
@@ -12,7 +15,7 @@
 mod scenario;
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
-use phong::batch::{Soa3, SoaRgbMut, shade_kernel};
+use phong::batch::{Loop, Soa3, SoaRgbMut, shade_kernel, shade_on};
 use phong::power::{Kernel, PowerKernel, Precision};
 use phong::{Lighting, Material};
 use scenario::{AMBIENT, TILE, VIEWER};
@@ -60,6 +63,25 @@ fn tile(c: &mut Criterion) {
         g.bench_function(format!("batch kernel {}", k.name()), |b| {
             b.iter(|| run(&scene, &m, &k, black_box(&n), &mut out))
         });
+    }
+    g.finish();
+
+    // The hand-written loops beside the auto-vectorised one they replace, on the same tile.
+    let mut g = c.benchmark_group("batch/loops/n=50");
+    g.throughput(Throughput::Elements(TILE as u64));
+    g.warm_up_time(Duration::from_millis(500)).measurement_time(Duration::from_secs(2)).sample_size(20);
+    for p in [Precision::Srgb8, Precision::F32Reference] {
+        let k = p.kernel(shininess);
+        for which in [Loop::Auto, Loop::Avx2, Loop::Portable] {
+            g.bench_function(format!("{p:?} {which:?}"), |b| {
+                b.iter(|| {
+                    let [r, gr, bl] = &mut out;
+                    let n = black_box(&n);
+                    let o = SoaRgbMut { r, g: gr, b: bl };
+                    shade_on(which, &scene, &m, &k, Soa3 { x: &n[0], y: &n[1], z: &n[2] }, None, o).unwrap()
+                })
+            });
+        }
     }
     g.finish();
 
