@@ -17,19 +17,19 @@
 //! per-lane code that the compiler vectorises. With `std`, the CPU is detected at run time
 //! (AVX-512, AVX2+FMA, or the portable baseline) by `multiversion`, so a default build
 //! (no `-C target-cpu`) runs AVX-512 code on a CPU that has it. Without `std` the
-//! features enabled at compile time are used. On AVX-512, scenes whose lights are all
-//! directional and whose viewer is infinite (the common "sun and camera far away" case,
-//! where `L`, `V` and `H` are the same for every sample) take a hand-written loop of
-//! AVX-512 intrinsics (safe code, in `src/batch/avx512.rs`), about 3× faster than the
+//! features enabled at compile time are used. Scenes whose lights are all directional and
+//! whose viewer is infinite (the common "sun and camera far away" case, where `L`, `V` and
+//! `H` are the same for every sample) take a hand-written loop of AVX-512 or AVX2 + FMA
+//! intrinsics instead (safe code, `src/batch/uniform.rs`), 3–5× faster than the
 //! auto-vectorised one. See `docs/performance.md` for measurements.
 //!
 //! # Agreement with the scalar path
 //! Each sample equals `lighting.shade_with(kernel, material, p, n/‖n‖)` up to rounding:
-//! `1/‖n‖` comes from a bit-level guess and three Newton steps, or on AVX-512 from
-//! `vrsqrt14ps` and one Newton step (a few ulp either way, much cheaper than `sqrt` and a
+//! `1/‖n‖` comes from a bit-level guess and three Newton steps, or in the hand-written loop
+//! from the hardware's approximate reciprocal square root and one Newton step (a few ulp either way, much cheaper than `sqrt` and a
 //! division); when `L` and `V` are the same for all samples (directional lights, infinite
 //! viewer) `N·H` is `(N·(L+V))·(1/‖L+V‖)` with the reciprocal taken once per light (the
-//! AVX-512 loop scales `N·L`, `N·H` and `N·V` by `1/‖n‖` instead of normalising `n`, and
+//! hand-written loop scales `N·L`, `N·H` and `N·V` by `1/‖n‖` instead of normalising `n`, and
 //! forms Phong's `R·V` as `2(N·L)(N·V) − L·V`); sums use FMA where the CPU has it. Each of these moves the lobe's base by a
 //! few ulp, which `x^n` amplifies by `n`. `tests/batch_matches_scalar.rs` checks that the
 //! difference stays within twice the kernel's stated error plus `(n + 1)·2⁻²⁰` (relative to
