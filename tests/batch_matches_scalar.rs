@@ -209,6 +209,37 @@ fn uniform_scenes_odd_normals_inside_blocks() {
     }
 }
 
+/// Long slices (≥ 4096 samples: the hand-written loop peels samples until the output is
+/// 64-byte aligned) written at every offset within a cache line: the same bits at every
+/// offset, on every loop, and the scalar path's values within the kernel's error.
+#[test]
+fn long_slices_at_every_output_alignment() {
+    let mut rng = Rng(7);
+    let len = 4999;
+    let mut c = case(&mut rng, 3, Lobe::BlinnPhong, false, 50.0, len);
+    c.lights = (0..3).map(|_| Light::directional(rng.vec(), Rgb::new(rng.next(), rng.next(), rng.next()))).collect();
+    let k = Precision::Srgb8.kernel(50.0);
+    check(&c, &k);
+    let scene = Lighting::new(Rgb::splat(0.2), &c.lights, c.viewer);
+    for which in [Loop::Auto, Loop::Avx2, Loop::Portable] {
+        let mut first: Option<Vec<[u32; 3]>> = None;
+        for off in 0..16 {
+            let (mut r, mut g, mut b) = (vec![0.0; len + 16], vec![0.0; len + 16], vec![0.0; len + 16]);
+            let out = SoaRgbMut { r: &mut r[off..off + len], g: &mut g[off..off + len], b: &mut b[off..off + len] };
+            shade_on(which, &scene, &c.material, &k, soa(&c.normals), None, out).unwrap();
+            let bits: Vec<[u32; 3]> =
+                (off..off + len).map(|i| [r[i].to_bits(), g[i].to_bits(), b[i].to_bits()]).collect();
+            match &first {
+                None => first = Some(bits),
+                Some(f) => {
+                    let i = f.iter().zip(&bits).position(|(a, b)| a != b);
+                    assert!(i.is_none(), "{which:?}: output offset {off}: sample {i:?} differs from offset 0");
+                }
+            }
+        }
+    }
+}
+
 #[test]
 fn many_lights_beyond_the_prepared_sixteen() {
     let mut rng = Rng(42);

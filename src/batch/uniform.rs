@@ -324,29 +324,52 @@ fn run<I: Isa, const U: usize, K: PowerKernel, const P: u8>(
     };
     let step = I::W * U;
     let total = out.r.len();
-    let full = total - total % step;
-    let (n, o) = part(normals, &mut out, 0, full);
+    // Long slices: peel samples until the red output starts on a 64-byte line (the three
+    // outputs of one allocation pattern usually share the offset), so that whole-register
+    // stores fill whole cache lines.
+    let head = if total >= 4096 { ((16 - (out.r.as_ptr() as usize / 4) % 16) % 16).min(total) } else { 0 };
+    padded::<I, U, K, P>(isa, &ctx, scene, kernel, normals, &mut out, 0, head);
+    let full = head + (total - head) / step * step;
+    let (n, o) = part(normals, &mut out, head, full - head);
     isa.vectorize(Steps::<I, U, K, P> { isa, ctx: &ctx, scene, kernel, normals: n, out: o });
-    let rest = total - full;
-    if rest > 0 {
-        // The tail through the same code, padded with N = +z (an ordinary normal).
-        let mut n = [[0.0_f32; MAX_STEP], [0.0; MAX_STEP], [1.0; MAX_STEP]];
-        n[0][..rest].copy_from_slice(&normals.x[full..]);
-        n[1][..rest].copy_from_slice(&normals.y[full..]);
-        n[2][..rest].copy_from_slice(&normals.z[full..]);
-        let [mut r, mut g, mut b] = [[0.0_f32; MAX_STEP]; 3];
-        isa.vectorize(Steps::<I, U, K, P> {
-            isa,
-            ctx: &ctx,
-            scene,
-            kernel,
-            normals: Soa3 { x: &n[0][..step], y: &n[1][..step], z: &n[2][..step] },
-            out: SoaRgbMut { r: &mut r[..step], g: &mut g[..step], b: &mut b[..step] },
-        });
-        out.r[full..].copy_from_slice(&r[..rest]);
-        out.g[full..].copy_from_slice(&g[..rest]);
-        out.b[full..].copy_from_slice(&b[..rest]);
+    padded::<I, U, K, P>(isa, &ctx, scene, kernel, normals, &mut out, full, total - full);
+}
+
+/// The `len < W·U` samples at `at` through the same code, padded with N = +z (an ordinary
+/// normal).
+#[inline(always)]
+#[allow(clippy::too_many_arguments, reason = "the loop's state")]
+fn padded<I: Isa, const U: usize, K: PowerKernel, const P: u8>(
+    isa: I,
+    ctx: &Ctx<'_>,
+    scene: &Scene<'_>,
+    kernel: &K,
+    normals: Soa3<'_>,
+    out: &mut SoaRgbMut<'_>,
+    at: usize,
+    len: usize,
+) {
+    if len == 0 {
+        return;
     }
+    let step = I::W * U;
+    let r = at..at + len;
+    let mut n = [[0.0_f32; MAX_STEP], [0.0; MAX_STEP], [1.0; MAX_STEP]];
+    n[0][..len].copy_from_slice(&normals.x[r.clone()]);
+    n[1][..len].copy_from_slice(&normals.y[r.clone()]);
+    n[2][..len].copy_from_slice(&normals.z[r.clone()]);
+    let [mut rr, mut g, mut b] = [[0.0_f32; MAX_STEP]; 3];
+    isa.vectorize(Steps::<I, U, K, P> {
+        isa,
+        ctx,
+        scene,
+        kernel,
+        normals: Soa3 { x: &n[0][..step], y: &n[1][..step], z: &n[2][..step] },
+        out: SoaRgbMut { r: &mut rr[..step], g: &mut g[..step], b: &mut b[..step] },
+    });
+    out.r[r.clone()].copy_from_slice(&rr[..len]);
+    out.g[r.clone()].copy_from_slice(&g[..len]);
+    out.b[r].copy_from_slice(&b[..len]);
 }
 
 /// One call of [`whole_steps`], run by the token's `vectorize` with the features enabled
