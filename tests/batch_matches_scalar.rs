@@ -209,13 +209,13 @@ fn uniform_scenes_odd_normals_inside_blocks() {
     }
 }
 
-/// Long slices (≥ 4096 samples: the hand-written loop peels samples until the output is
+/// Long slices (≥ 2¹⁶ samples: the hand-written loop peels samples until the output is
 /// 64-byte aligned) written at every offset within a cache line: the same bits at every
 /// offset, on every loop, and the scalar path's values within the kernel's error.
 #[test]
 fn long_slices_at_every_output_alignment() {
     let mut rng = Rng(7);
-    let len = 4999;
+    let len = (1 << 16) + 37;
     let mut c = case(&mut rng, 3, Lobe::BlinnPhong, false, 50.0, len);
     c.lights = (0..3).map(|_| Light::directional(rng.vec(), Rgb::new(rng.next(), rng.next(), rng.next()))).collect();
     let k = Precision::Srgb8.kernel(50.0);

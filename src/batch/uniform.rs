@@ -46,6 +46,11 @@ use crate::power::{PowerKernel, Shape};
 /// The largest number of samples per iteration (`W·U`), for the tail's buffers.
 const MAX_STEP: usize = 32;
 
+/// From this many samples (1.5 MB in and out) the outputs are aligned to cache lines first:
+/// measured on 64 M samples, 0.95–1.01× the `memcpy` floor aligned against 1.20–1.29×
+/// unaligned (two A/B pairs); in-cache tiles gain nothing from it.
+const STREAMING: usize = 1 << 16;
+
 /// Which power the loop inlines (a const parameter, so each loop is compiled for one).
 const POW_INTEGER: u8 = 0;
 const POW_INTEGER_WIDE: u8 = 1;
@@ -324,10 +329,10 @@ fn run<I: Isa, const U: usize, K: PowerKernel, const P: u8>(
     };
     let step = I::W * U;
     let total = out.r.len();
-    // Long slices: peel samples until the red output starts on a 64-byte line (the three
-    // outputs of one allocation pattern usually share the offset), so that whole-register
-    // stores fill whole cache lines.
-    let head = if total >= 4096 { ((16 - (out.r.as_ptr() as usize / 4) % 16) % 16).min(total) } else { 0 };
+    // Slices too long to stay in cache: peel samples until the red output starts on a
+    // 64-byte line (the three outputs of one allocation pattern usually share the offset),
+    // so that whole-register stores fill whole cache lines on their way to memory.
+    let head = if total >= STREAMING { ((16 - (out.r.as_ptr() as usize / 4) % 16) % 16).min(total) } else { 0 };
     padded::<I, U, K, P>(isa, &ctx, scene, kernel, normals, &mut out, 0, head);
     let full = head + (total - head) / step * step;
     let (n, o) = part(normals, &mut out, head, full - head);
