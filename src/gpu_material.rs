@@ -17,7 +17,7 @@ use crate::{Lobe, Material, Rgb};
 /// uniform and storage layouts), so a scalar right after it packs into bytes 12–15 of
 /// its row; the struct is 64 bytes and 16-byte aligned in the shader, so an array of them
 /// has a 64-byte stride under both rules. There is no hidden padding on the Rust side
-/// (every byte belongs to a field), which is what makes it [`bytemuck::Pod`] with the
+/// (every byte belongs to a field), which is what makes it `bytemuck::Pod` with the
 /// `bytemuck` feature. Colours are linear RGB, as in [`Material`]; `lobe` is
 /// [`GpuMaterial::LOBE_PHONG`] (0) or [`GpuMaterial::LOBE_BLINN_PHONG`] (1).
 ///
