@@ -98,63 +98,33 @@ fn dot<I: Isa>(isa: I, x: I::F, y: I::F, z: I::F, d: [f32; 3]) -> I::F {
     isa.fmadd(x, isa.splat(d[0]), isa.fmadd(y, isa.splat(d[1]), isa.mul(z, isa.splat(d[2]))))
 }
 
-/// `x^n` by repeated squaring over the bits of `n`, `x` already clamped: the multiplication
-/// by 1 for the lowest set bit is skipped.
+/// `x^n` for every element by repeated squaring over the bits of `n`, with `mul` the
+/// element's product (one register, or a pair of f64 registers); the multiplication by 1 for
+/// the lowest set bit is skipped. `None` for `n = 0`.
 #[inline(always)]
-fn square_and_multiply<I: Isa, const U: usize>(isa: I, mut c: [I::F; U], n: u32) -> [I::F; U] {
-    let mut acc = [isa.splat(1.0); U];
-    let mut first = true;
+fn square_and_multiply<T: Copy, const U: usize>(mut x: [T; U], n: u32, mul: impl Fn(T, T) -> T) -> Option<[T; U]> {
+    let mut acc: Option<[T; U]> = None;
     let mut m = n;
     while m != 0 {
         if m & 1 != 0 {
-            for u in 0..U {
-                acc[u] = if first { c[u] } else { isa.mul(acc[u], c[u]) };
-            }
-            first = false;
+            acc = Some(match acc {
+                None => x,
+                Some(mut a) => {
+                    for u in 0..U {
+                        a[u] = mul(a[u], x[u]);
+                    }
+                    a
+                }
+            });
         }
         m >>= 1;
         if m != 0 {
             for u in 0..U {
-                c[u] = isa.mul(c[u], c[u]);
+                x[u] = mul(x[u], x[u]);
             }
         }
     }
     acc
-}
-
-/// The same in f64: each register widened to two, squared and multiplied, rounded once.
-#[inline(always)]
-fn square_and_multiply_wide<I: Isa, const U: usize>(isa: I, c: [I::F; U], n: u32) -> [I::F; U] {
-    let mut x = [isa.widen(c[0]); U];
-    for u in 0..U {
-        x[u] = isa.widen(c[u]);
-    }
-    let mut acc = x;
-    let mut first = true;
-    let mut m = n;
-    while m != 0 {
-        if m & 1 != 0 {
-            for u in 0..U {
-                for h in 0..2 {
-                    acc[u][h] = if first { x[u][h] } else { isa.mul_d(acc[u][h], x[u][h]) };
-                }
-            }
-            first = false;
-        }
-        m >>= 1;
-        if m != 0 {
-            for u in 0..U {
-                for h in 0..2 {
-                    x[u][h] = isa.mul_d(x[u][h], x[u][h]);
-                }
-            }
-        }
-    }
-    let mut r = c;
-    for u in 0..U {
-        r[u] = if first { isa.splat(1.0) } else { isa.narrow(acc[u]) }; // n = 0 → 1
-    }
-    r
 }
 
 /// `clamp(x, 0, 1)^n` for the kernel selected by `P` (finite `x`).
@@ -188,7 +158,23 @@ fn pow<I: Isa, const U: usize, K: PowerKernel, const P: u8>(
     for u in 0..U {
         c[u] = isa.keep(isa.ge(x[u], isa.splat(below)), isa.min(x[u], isa.splat(1.0)));
     }
-    if P == POW_INTEGER { square_and_multiply(isa, c, n) } else { square_and_multiply_wide(isa, c, n) }
+    if P == POW_INTEGER {
+        return square_and_multiply(c, n, |a, b| isa.mul(a, b)).unwrap_or([isa.splat(1.0); U]);
+    }
+    // f64: each register widened to two, squared and multiplied, rounded once.
+    let mut wide = [isa.widen(c[0]); U];
+    for u in 0..U {
+        wide[u] = isa.widen(c[u]);
+    }
+    match square_and_multiply(wide, n, |a, b| [isa.mul_d(a[0], b[0]), isa.mul_d(a[1], b[1])]) {
+        Some(p) => {
+            for u in 0..U {
+                c[u] = isa.narrow(p[u]);
+            }
+            c
+        }
+        None => [isa.splat(1.0); U], // n = 0
+    }
 }
 
 /// The sub-slices `at..at + len` of the inputs and outputs.

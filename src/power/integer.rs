@@ -18,6 +18,12 @@ fn integer_exponent(n: f32) -> Option<u32> {
     (n <= MAX_N && n == (n as u32) as f32).then_some(n as u32)
 }
 
+/// `2^(−e/n)`, rounded to f32: bases below it have `x^n < 2^(−e)` (0 for `n = 0`, where
+/// nothing is flushed).
+fn flush_below(n: u32, e: f64) -> f32 {
+    if n == 0 { 0.0 } else { crate::math::powf(2.0_f64, -e / f64::from(n)) as f32 }
+}
+
 /// `clamp(x, 0, 1)^n` by repeated squaring in f32, for integer `n ∈ [0, 2²⁴]`.
 ///
 /// Reference: the f64 `x^n`. Measured worst error: relative ≈ 0.5·`n`·2⁻²⁴ (2.8e-5 at
@@ -56,10 +62,7 @@ impl Integer {
     /// ```
     #[must_use]
     pub fn new(n: f32) -> Option<Integer> {
-        integer_exponent(n).map(|n| Integer {
-            n,
-            below: if n == 0 { 0.0 } else { crate::math::powf(2.0_f64, -126.0 / f64::from(n)) as f32 },
-        })
+        integer_exponent(n).map(|n| Integer { n, below: flush_below(n, 126.0) })
     }
 }
 
@@ -138,10 +141,7 @@ impl IntegerWide {
     /// ```
     #[must_use]
     pub fn new(n: f32) -> Option<IntegerWide> {
-        integer_exponent(n).map(|n| IntegerWide {
-            n,
-            below: if n == 0 { 0.0 } else { crate::math::powf(2.0_f64, -152.0 / f64::from(n)) as f32 },
-        })
+        integer_exponent(n).map(|n| IntegerWide { n, below: flush_below(n, 152.0) })
     }
 }
 
