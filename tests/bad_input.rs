@@ -608,10 +608,17 @@ proptest! {
     ) {
         let scene = Lighting::new(ia, &lights, viewer);
         let finite = finite_scene(ia, &lights, viewer) && p.is_finite();
+        // With `Exact` at the material's exponent, `shade_with` is `shade`, bit for bit.
+        let exact = Exact::new(m.shininess());
+        prop_assert!(same_rgb(scene.shade_with(&exact, &m, p, n), scene.shade(&m, p, n)));
         for k in kernels(kn) {
             let _ = scene.shade_with(&k, &m, p, n);
             let c = scene.shade_with(&k, &m, p, unit_n);
             prop_assert!(same_rgb(c, scene.shade_parts_with(&k, &m, p, unit_n).total()));
+            // The NaN contract is `shade`'s, whatever the kernel does with a NaN base.
+            if scene.shade(&m, p, n).is_nan() {
+                prop_assert!(scene.shade_with(&k, &m, p, n).is_nan(), "{}: shade is NaN, shade_with not", k.name());
+            }
             if finite {
                 prop_assert!(!c.is_nan(), "{}: NaN from a finite scene {c:?}", k.name());
             }
@@ -758,5 +765,21 @@ proptest! {
         }
         let g = phong::GpuMaterial::from(m);
         prop_assert_eq!(g.shininess, m.shininess());
+    }
+}
+
+#[test]
+fn shade_with_keeps_the_nan_of_a_nan_viewer() {
+    // Regression: a NaN viewer direction makes the lobe base NaN; `Exact::new(0)` computed
+    // powf(NaN, 0) = 1 and `shade_with` came out finite where `shade` is NaN.
+    let lights = [Light::directional(Vec3::Z, Rgb::WHITE)];
+    let scene = Lighting::new(Rgb::BLACK, &lights, Viewer::Infinite(Vec3::new(f32::NAN, 0.0, 1.0)));
+    for lobe in [Lobe::BlinnPhong, Lobe::Phong] {
+        let m = Material::new(Rgb::BLACK, Rgb::splat(0.5), Rgb::WHITE, 0.0).unwrap().with_lobe(lobe);
+        assert!(scene.shade(&m, Vec3::ZERO, Vec3::Z).is_nan());
+        for k in kernels(0.0) {
+            let c = scene.shade_with(&k, &m, Vec3::ZERO, Vec3::Z);
+            assert!(c.is_nan(), "{lobe:?} {}: {c:?}", k.name());
+        }
     }
 }

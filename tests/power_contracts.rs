@@ -125,3 +125,102 @@ fn substitutes_are_really_different_lobes() {
         }
     }
 }
+
+/// Exponents at the edges of what the constructors accept: tiny `n` (where subnormal bases
+/// still give results above the `2⁻¹⁴` floor), and huge `n` up to `f32::MAX`.
+/// (0.094 ≈ 14/149 is where the poly kernels' subnormal error peaks; 2.4e38 is where
+/// `n·log2 e` overflows f32.)
+const EDGE_EXPONENTS: [f32; 17] =
+    [1e-6, 1e-3, 0.01, 0.05, 0.094, 0.1, 0.15, 0.2, 0.25, 0.3, 1e4, 1e6, 1e10, 1e20, 2.3e38, 2.4e38, f32::MAX];
+
+/// Bases for the edge exponents: every binade from the smallest subnormal to 1 (four
+/// points per binade), plus the top of `[1 − 2⁻¹¹, 1]` in steps of 8 ulp.
+fn edge_samples() -> Vec<f32> {
+    let mut xs: Vec<f32> = (0..=32).map(|b| f32::from_bits(1 << (b % 23)) * (1u32 << (b / 23)) as f32).collect();
+    let mut b = 1u32;
+    while b <= 1.0_f32.to_bits() {
+        xs.push(f32::from_bits(b));
+        b += 1 << 21; // 4 points per binade of normals
+    }
+    for k in 0..1024 {
+        xs.push(1.0 - k as f32 * 8.0 * f32::EPSILON / 2.0);
+    }
+    xs.extend([0.0, 1.0, f32::MIN_POSITIVE, f32::from_bits(0x007f_ffff)]);
+    xs
+}
+
+#[test]
+fn every_bound_holds_at_the_edge_exponents() {
+    let xs = edge_samples();
+    let mut bad = Vec::new();
+    for n in EDGE_EXPONENTS {
+        for k in Kernel::every(n) {
+            let w = measure(&k, &xs);
+            println!(
+                "{:>18} n = {n:>8e}: rel {:.3e} at x = {:.3e}, ulps {:.3e} at x = {:.3e}",
+                k.name(),
+                w.relative,
+                w.rel_at,
+                w.ulps,
+                w.ulps_at
+            );
+            if let Some(b) = k.error_bound()
+                && !(w.relative <= f64::from(b.relative) && w.ulps <= f64::from(b.ulps))
+            {
+                bad.push(format!("{} n = {n:e}: measured {w:?} exceeds the stated {b:?}", k.name()));
+            }
+        }
+    }
+    assert!(bad.is_empty(), "{}", bad.join("\n"));
+}
+
+#[test]
+fn every_tier_is_met_at_the_edge_exponents() {
+    let xs = edge_samples();
+    let mut bad = Vec::new();
+    for n in EDGE_EXPONENTS {
+        for p in Precision::ALL {
+            let k = p.kernel(n);
+            let w = measure(&k, &xs);
+            let ok = match p {
+                Precision::F32Reference => w.ulps <= 4.0,
+                _ => w.relative <= f64::from(p.tolerance()),
+            };
+            if !ok {
+                bad.push(format!("{p:?} n = {n:e}: chose {} with measured {w:?}", k.name()));
+            }
+        }
+    }
+    assert!(bad.is_empty(), "{}", bad.join("\n"));
+}
+
+#[test]
+fn one_to_any_power_is_one() {
+    // 1^n = 1 for every kernel and every accepted n, the lobe substitutes included.
+    for n in EDGE_EXPONENTS.into_iter().chain(EXPONENTS) {
+        for k in Kernel::every(n) {
+            assert_eq!(k.pow(1.0), 1.0, "{} n = {n:e}", k.name());
+        }
+    }
+}
+
+#[test]
+fn small_exponents_meet_their_bounds_densely() {
+    // The poly kernels' weaker bound below n = ¼ (subnormal bases), checked on a dense
+    // grid of n, with every subnormal binade and the normals near them.
+    let mut xs: Vec<f32> = (0..23).flat_map(|b| [1u32 << b, (1u32 << b) * 3 / 2]).map(f32::from_bits).collect();
+    xs.extend((0..64).map(|k| f32::MIN_POSITIVE * (1 << (k % 24)) as f32));
+    let mut bad = Vec::new();
+    for i in 1..=300 {
+        let n = i as f32 / 1024.0;
+        for k in Kernel::every(n) {
+            let w = measure(&k, &xs);
+            if let Some(b) = k.error_bound()
+                && !(w.relative <= f64::from(b.relative) && w.ulps <= f64::from(b.ulps))
+            {
+                bad.push(format!("{} n = {n:e}: measured {w:?} exceeds the stated {b:?}", k.name()));
+            }
+        }
+    }
+    assert!(bad.is_empty(), "{}", bad.join("\n"));
+}

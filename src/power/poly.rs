@@ -97,6 +97,20 @@ pub(super) fn exp2_nonpositive<const FMA: bool, const N: usize>(y: f32, r: &[f32
     if y >= -126.0 { q * scale } else { 0.0 }
 }
 
+/// Below this exponent the stated bounds of [`PolyFast`] and [`PolyFine`] do not hold for
+/// subnormal bases.
+///
+/// The bit split reads a subnormal `x` as `2⁻¹²⁷·(1 + u)` (see [`split`]), so its `log2` is
+/// off by up to 22 (`−127` for `2⁻¹⁴⁹`). That error is multiplied by `n` and the result is
+/// `≤ 2^(−126·n)` instead of `x^n`: invisible under the `2⁻¹⁴` floor once
+/// `2^(−126·n) ≤ ε·2⁻¹⁴`, i.e. for `n ≥ (14 + log2(1/ε))/126` = 0.193 (fast, `ε` = 8e-4)
+/// and 0.217 (fine, `ε` = 1e-4). Below, the worst relative error is `2^(22·n) − 1` up to
+/// `n = 14/149`, at most ≈ 3.2 (measured: 1.93 at `n = 0.1`, 3.18 at `n = 0.094`). The
+/// kernels keep their arithmetic there (the batch loops copy it bit for bit); their
+/// [`error_bound`](super::Kernel::error_bound) says 4 instead, so
+/// [`Precision::kernel`](super::Precision::kernel) never picks them for such `n`.
+pub(crate) const SUBNORMAL_SAFE_N: f32 = 0.25;
+
 /// `x^n` through f32 polynomials.
 #[inline(always)]
 fn pow_f32<const FMA: bool, const L: usize, const E: usize>(x: f32, n: f32, lp: &[f32; L], ep: &[f32; E]) -> f32 {
@@ -110,7 +124,11 @@ fn pow_f32<const FMA: bool, const L: usize, const E: usize>(x: f32, n: f32, lp: 
 /// [module docs](super)): 5.5e-4, at `n = 128`, `x ≈ 0.930433` (where `x^n ≈ 10⁻⁴`, near
 /// the floor, `|n·log2 x|` largest); at the peak (`x` near 1) about 2e-4 for every `n`
 /// (the degree-3 `exp2`); 2.0e-4 at `n = ½`. Meets [`Precision::Srgb8`](super::Precision)
-/// and [`Precision::Hdr10`](super::Precision). `x = 0 → 0` (`n > 0`), `x ≥ 1 → 1`,
+/// and [`Precision::Hdr10`](super::Precision) for `n ≥ ¼`. For `0 < n < ¼` subnormal
+/// bases give up to ≈ 3.2 relative error (1.93 at `n = 0.1`): the bit split does not
+/// rescale them, and `x^n` of a subnormal is still above the `2⁻¹⁴` floor there; the
+/// stated bound is then 4 and [`Precision`](super::Precision) picks [`PolyWide`] instead.
+/// Normal bases keep the 5.5e-4 at every `n`. `x = 0 → 0` (`n > 0`), `x ≥ 1 → 1`,
 /// `n = 0 → 1`; results below `2⁻¹²⁶` are flushed to 0. About 26 vector operations per 16
 /// lanes.
 ///
@@ -163,8 +181,10 @@ impl PowerKernel for PolyFast {
 ///
 /// Reference: the f64 `x^n`. Measured worst relative error (floor `2⁻¹⁴`): 5.3e-5, at
 /// `n = 50`, `x ≈ 0.865292`; 1.5e-6 at `n = ½`; near the peak about 3e-7. Meets
-/// [`Precision::F16`](super::Precision) and everything coarser. Edge behaviour as
-/// [`PolyFast`]. About 29 vector operations per 16 lanes.
+/// [`Precision::F16`](super::Precision) and everything coarser for `n ≥ ¼`; for
+/// `0 < n < ¼` subnormal bases break it as for [`PolyFast`] (stated bound 4, never picked
+/// by [`Precision`](super::Precision)). Edge behaviour as [`PolyFast`]. About 29 vector
+/// operations per 16 lanes.
 ///
 /// ```
 /// use phong::power::{PolyFine, PowerKernel};

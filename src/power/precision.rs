@@ -1,6 +1,7 @@
 //! Choosing a kernel by the output: a precision setting named after what the result is
 //! written to, and the kernel enum it picks from.
 
+use super::poly::SUBNORMAL_SAFE_N;
 use super::{
     Exact, Integer, IntegerWide, LANES, PolyFast, PolyFine, PolyWide, PowerKernel, Schlick, SphericalGaussian, Table,
 };
@@ -79,10 +80,16 @@ impl Kernel {
     /// substitutes and the table, which have no bound worth stating (their measured
     /// errors are in `docs/accuracy.md`) and which [`Precision`] never picks.
     ///
+    /// Each bound holds at every exponent the kernel accepts, for every base in `[0, 1]`
+    /// (subnormals included): [`PolyFast`] and [`PolyFine`] state 4 for `0 < n < ¼`, where
+    /// subnormal bases defeat their bit split (see [`PolyFast`]).
+    ///
     /// ```
     /// use phong::power::{Kernel, PolyFast};
     /// let b = Kernel::PolyFast(PolyFast::new(10.0)).error_bound().unwrap();
     /// assert!(b.relative < 1e-3);
+    /// // n = 0.1: 2⁻¹⁴⁹ (subnormal) comes out ≈ 2.9 times its 0.1st power.
+    /// assert_eq!(Kernel::PolyFast(PolyFast::new(0.1)).error_bound().unwrap().relative, 4.0);
     /// ```
     #[must_use]
     pub fn error_bound(&self) -> Option<ErrorBound> {
@@ -94,6 +101,10 @@ impl Kernel {
             // Measured ≈ 0.5·n·2⁻²⁴ relative: stated with margin. No ulp bound: results
             // below 2⁻¹²⁶ are flushed to 0.
             Kernel::Integer(_) => Some(ErrorBound { relative: n.max(1.0) * 6.0e-8, ulps: f32::INFINITY }),
+            // Subnormal bases at 0 < n < ¼: the unscaled bit split (see SUBNORMAL_SAFE_N).
+            Kernel::PolyFine(_) | Kernel::PolyFast(_) if n > 0.0 && n < SUBNORMAL_SAFE_N => {
+                Some(ErrorBound { relative: 4.0, ulps: f32::INFINITY })
+            }
             Kernel::PolyFine(_) => Some(ErrorBound { relative: 1.0e-4, ulps: f32::INFINITY }),
             Kernel::PolyFast(_) => Some(ErrorBound { relative: 8.0e-4, ulps: f32::INFINITY }),
             Kernel::Table(_) | Kernel::Schlick(_) | Kernel::SphericalGaussian(_) => None,
@@ -256,7 +267,9 @@ impl Precision {
     ///
     /// Candidates are [`Integer`], [`IntegerWide`] (integer `n` only), [`PolyFast`],
     /// [`PolyFine`], [`PolyWide`] and [`Exact`]; the table and the lobe substitutes are
-    /// never chosen. Always succeeds ([`PolyWide`] meets every tier).
+    /// never chosen. Always succeeds ([`PolyWide`] meets every tier). For `0 < n < ¼`
+    /// (a nearly flat lobe) the f32 polynomials do not meet any tier on subnormal bases
+    /// and [`PolyWide`] is picked.
     ///
     /// ```
     /// use phong::power::{PowerKernel, Precision};
@@ -264,6 +277,8 @@ impl Precision {
     /// assert_eq!(Precision::Srgb8.kernel(1000.0).name(), "integer");
     /// // ...but at n = 2²⁰ its error (≈ 0.06) is not: the polynomial takes over.
     /// assert_eq!(Precision::Srgb8.kernel(1_048_576.0).name(), "poly-fast");
+    /// // n = 0.1: poly-fast is off by 1.93 on subnormal bases; poly-wide is not.
+    /// assert_eq!(Precision::Srgb8.kernel(0.1).name(), "poly-wide");
     /// ```
     #[must_use]
     pub fn kernel(self, n: f32) -> Kernel {
@@ -318,6 +333,13 @@ mod tests {
         // Non-integer: polynomial levels by tier.
         assert_eq!(Precision::Hdr10.kernel(12.5).name(), "poly-fast");
         assert_eq!(Precision::F16.kernel(12.5).name(), "poly-fine");
+        // 0 < n < ¼: the f32 polynomials miss every tier on subnormal bases.
+        for p in Precision::ALL {
+            assert_eq!(p.kernel(0.1).name(), "poly-wide", "{p:?}");
+            assert_eq!(p.kernel(0.2499).name(), "poly-wide", "{p:?}");
+        }
+        assert_eq!(Precision::Srgb8.kernel(0.25).name(), "poly-fast");
+        assert_eq!(Precision::Srgb8.kernel(0.0).name(), "integer");
     }
 
     #[test]

@@ -21,7 +21,8 @@ pub(crate) fn n_dot_h(n: Vec3, l: Vec3, v: Vec3) -> f32 {
 /// The cold path of [`n_dot_h`].
 #[cold]
 pub(crate) fn n_dot_h_scaled(n: Vec3, s: Vec3) -> f32 {
-    if s.is_nan() {
+    // A NaN normal shows even where H is undefined (L = −V), as in `shade`.
+    if s.is_nan() || n.is_nan() {
         return f32::NAN;
     }
     let m = s.abs().max_element();
@@ -40,7 +41,8 @@ impl Lighting<'_> {
     /// and `baseᵢ` is `R·V` or `N·H` for the material's lobe. The kernel's exponent is
     /// used in place of `material.shininess()`: build it for that exponent, e.g. with
     /// [`Precision::kernel`](super::Precision::kernel). Inputs, units and edge cases are
-    /// those of [`shade`](Lighting::shade) (unit `normal`, NaN in → NaN out); the result
+    /// those of [`shade`](Lighting::shade) (unit `normal`, NaN in → NaN out, whatever the
+    /// kernel gives for a NaN base: a NaN `R·V` or `N·H` makes the specular sum NaN); the result
     /// differs from `shade` by at most the kernel's error times `ks·Σ fᵢ·Iᵢ`. With
     /// [`Exact`](super::Exact) it equals `shade` bit for bit. `shade` itself is unchanged
     /// and does not pay for this choice.
@@ -103,7 +105,10 @@ impl Lighting<'_> {
                     Lobe::BlinnPhong => n_dot_h(normal, l, v),
                     Lobe::Phong => (normal * (2.0 * n_dot_l) - l).dot(v),
                 };
-                specular += e.mul_limit(Rgb::splat(kernel.pow(base)));
+                // A NaN base (a NaN viewer direction, say) gives NaN, as `shade` does: the
+                // kernels' result for NaN is unspecified (`n = 0` gives 1).
+                let power = if base.is_nan() { f32::NAN } else { kernel.pow(base) };
+                specular += e.mul_limit(Rgb::splat(power));
             }
         }
         ShadeParts {

@@ -15,7 +15,7 @@ const LOG2_E: f32 = core::f32::consts::LOG2_E;
 /// substitute's: worst relative error (floor `2⁻¹⁴`) 9.9e3 at `n = ½` (x = 0, where
 /// `e^(−½) = 0.61` stands for 0), 1.4 at `n = 50`, 4.8e-2 at `n = 1000`: it improves as
 /// the lobe narrows; see `docs/accuracy.md`. `x ≥ 1 → 1`,
-/// `n = 0 → 1`, results in `(0, 1]` (0 once they underflow).
+/// `n = 0 → 1`, results in `(0, 1]` (0 once they underflow); `1^n = 1` up to `n = f32::MAX`.
 ///
 /// ```
 /// use phong::power::{PowerKernel, SphericalGaussian};
@@ -51,7 +51,9 @@ impl PowerKernel for SphericalGaussian {
     }
     #[inline(always)]
     fn pow_block<const FMA: bool>(&self, xs: &mut [f32; LANES]) {
-        let k = self.n * LOG2_E;
+        // n·log2 e overflows for n > f32::MAX/log2 e ≈ 2.36e38, and ∞·(1 − 1) would be NaN
+        // (and `pow(1)` 0): f32::MAX is as good as ∞ here, since every x < 1 underflows.
+        let k = (self.n * LOG2_E).min(f32::MAX);
         for x in xs.iter_mut() {
             // x − 1 ∈ [−1, 0] is exact for x ∈ [½, 1]; k·(x − 1) ≤ 0.
             *x = exp2_nonpositive::<FMA, 5>(k * (clamp_unit(*x) - 1.0), &EXP2_FINE);
@@ -70,5 +72,9 @@ mod tests {
         assert!((g.pow(0.0) - 0.5).abs() < 1e-6, "{}", g.pow(0.0));
         assert_eq!(SphericalGaussian::new(0.0).pow(0.2), 1.0);
         assert_eq!(SphericalGaussian::new(1e6).pow(0.5), 0.0); // underflow
+        // n·log2 e overflows f32 here: still 1^n = 1, and 0 below.
+        assert_eq!(SphericalGaussian::new(f32::MAX).pow(1.0), 1.0);
+        assert_eq!(SphericalGaussian::new(2.4e38).pow(1.0), 1.0);
+        assert_eq!(SphericalGaussian::new(f32::MAX).pow(1.0 - f32::EPSILON), 0.0);
     }
 }
