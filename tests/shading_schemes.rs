@@ -171,3 +171,89 @@ fn prepared_reports_its_scheme_and_matches_the_direct_forms() {
         assert_eq!(scheme.prepare(&s, &m, &t).scheme(), scheme);
     }
 }
+
+// --- Geometry at the edges of f32 (regressions) --------------------------------------
+
+#[test]
+fn face_normal_is_unit_at_any_scale() {
+    // Corners beyond 1e18: the cross product overflowed (∞ − ∞ = NaN) for a finite face.
+    // Tiny faces (edges ≈ 1e-25): it underflowed and the mean vertex normal stood in.
+    let tilted = [Vec3::new(0.0, 0.6, 0.8); 3];
+    for s in [1e-30_f32, 1e-25, 1e-19, 1.0, 1e18, 1e19, 1e30, 1e38] {
+        let t = Triangle::new([Vec3::ZERO, Vec3::X * s, Vec3::Y * s], tilted);
+        assert_eq!(t.face_normal(), Vec3::Z, "scale {s:e}");
+        let far = Triangle::new([Vec3::splat(s), Vec3::splat(s) + Vec3::X * s, Vec3::splat(s) + Vec3::Y * s], tilted);
+        assert_eq!(far.face_normal(), Vec3::Z, "offset scale {s:e}");
+    }
+    // Corners of opposite sign whose edges overflow f32.
+    let huge =
+        Triangle::new([Vec3::new(-3e38, 0.0, 0.0), Vec3::new(3e38, 0.0, 0.0), Vec3::new(0.0, 3e38, 0.0)], tilted);
+    assert_eq!(huge.face_normal(), Vec3::Z);
+    assert!(Triangle::new([Vec3::ZERO, Vec3::X, Vec3::new(f32::NAN, 0.0, 0.0)], tilted).face_normal().is_nan());
+}
+
+#[test]
+fn normal_at_is_unit_for_tiny_and_huge_weights() {
+    // Weights summing to 1e-20 (or 1e30): ‖Σ wᵢnᵢ‖² underflowed (overflowed) and the
+    // normalised result was not unit (or the face normal).
+    let n = [Vec3::X, Vec3::Y, Vec3::Z];
+    let t = Triangle::new([Vec3::ZERO, Vec3::X, Vec3::Y], n);
+    let want = Vec3::new(0.5, 0.25, 0.25).normalize();
+    for s in [1e-40_f32, 1e-30, 1e-20, 1e-18, 1.0, 1e20, 1e30] {
+        let got = t.normal_at(Vec3::new(0.5, 0.25, 0.25) * s);
+        assert!((got.length() - 1.0).abs() < 4.0 * f32::EPSILON, "scale {s:e}: {got} not unit");
+        // Subnormal weights (1e-40) carry only ≈ 5 digits themselves: unit, but not `want`.
+        if s > 1e-37 {
+            assert!((got - want).length() < 1e-6, "scale {s:e}: {got}, want {want}");
+        }
+    }
+    // Cancelling normals still fall back to the face normal at any scale.
+    let c = Triangle::new([Vec3::ZERO, Vec3::X, Vec3::Y], [Vec3::X, Vec3::NEG_X, Vec3::Z]);
+    assert_eq!(c.normal_at(Vec3::new(0.5, 0.5, 0.0) * 1e-30), Vec3::Z);
+}
+
+#[test]
+fn gouraud_is_not_nan_where_a_vertex_colour_overflowed() {
+    // Valid but huge light and material: C₁ = 3e38·3e38 = ∞, C₀ = 0 (facing away). The
+    // colour at vertex 0 was ∞·0 = NaN; it is C₀ = 0.
+    let lights = [Light::directional(Vec3::Z, Rgb::splat(3e38))];
+    let s = Lighting::new(Rgb::BLACK, &lights, Viewer::OPENGL_DEFAULT);
+    let m = Material::new(Rgb::BLACK, Rgb::splat(3e38), Rgb::BLACK, 1.0).unwrap();
+    let t = Triangle::new([Vec3::ZERO, Vec3::X, Vec3::Y], [Vec3::NEG_Z, Vec3::Z, Vec3::Z]);
+    let g = Gouraud::new(&s, &m, &t);
+    assert_eq!(g.colors()[0], Rgb::BLACK);
+    assert!(g.colors()[1].r.is_infinite());
+    assert_eq!(g.at(Vec3::X), Rgb::BLACK);
+    let mid = g.at(Vec3::new(0.5, 0.25, 0.25));
+    assert!(mid.r.is_infinite() && !mid.is_nan(), "{mid:?}");
+    assert!(Gouraud::new(&s, &m, &t).at(Vec3::new(f32::NAN, 0.0, 0.0)).is_nan());
+}
+
+#[test]
+fn phong_shading_on_a_point_face_is_shade_at_that_point() {
+    // A zero-area face (all corners at p) with a point light 4e-5 away: w₀p + w₁p + w₂p
+    // rounded an ulp off p, which moved L by ≈ 1.5e-3 rad and a sharp highlight by 2.9e-2.
+    // p₀ + w₁(p₁ − p₀) + w₂(p₂ − p₀) is p exactly.
+    let p = Vec3::new(0.3, 0.7, 0.1);
+    let lights = [Light::point(p + Vec3::new(1e-5, 2e-5, 3e-5), Rgb::WHITE)];
+    let s = Lighting::new(Rgb::BLACK, &lights, Viewer::Local(p + Vec3::new(-1.0, 2.0, 3.0)));
+    let m = Material::new(Rgb::BLACK, Rgb::splat(0.5), Rgb::WHITE, 500.0).unwrap();
+    let n = Vec3::new(0.0, 0.6, 0.8);
+    let t = Triangle::new([p; 3], [n; 3]);
+    let ph = PhongShading::new(&s, &m, &t);
+    for i in 0..=20 {
+        for j in 0..=(20 - i) {
+            let (a, b) = (i as f32 / 20.0, j as f32 / 20.0);
+            let w = Vec3::new(1.0 - a - b, a, b);
+            assert_eq!(t.position_at(w), p, "at {w}");
+            assert_eq!(ph.at(w), s.shade(&m, p, ph.normal_at(w)), "at {w}");
+        }
+    }
+    // The interpolated position is still right on a real face, and exact at vertex 0.
+    let t = Triangle::new([Vec3::new(1.0, 2.0, 3.0), Vec3::new(4.0, 2.0, 3.0), Vec3::new(1.0, 8.0, 3.0)], [n; 3]);
+    assert_eq!(t.position_at(Vec3::X), Vec3::new(1.0, 2.0, 3.0));
+    assert_eq!(t.position_at(Vec3::new(0.5, 0.25, 0.25)), Vec3::new(1.75, 3.5, 3.0));
+    // Edges that overflow f32 fall back to the weighted sum.
+    let wide = Triangle::new([Vec3::splat(-3e38), Vec3::splat(3e38), Vec3::splat(3e38)], [n; 3]);
+    assert_eq!(wide.position_at(Vec3::new(0.5, 0.5, 0.0)), Vec3::ZERO);
+}

@@ -80,7 +80,10 @@ impl Gouraud {
     /// The colour at barycentric weights `bary = (w₀, w₁, w₂)`: `w₀·C₀ + w₁·C₁ + w₂·C₂`.
     ///
     /// Exactly `Cᵢ` at vertex `i` (weights `(1, 0, 0)`, ...). Weights outside [0, 1]
-    /// extrapolate (and may give negative channels).
+    /// extrapolate (and may give negative channels). A vertex colour that overflowed to
+    /// `∞` (huge but valid lights or materials) contributes nothing where its weight is 0
+    /// (`∞·0` is read as 0, the limit of the finite product), so the colour is NaN only
+    /// for NaN input, or where extrapolating weights meet `∞` and `−∞`.
     ///
     /// ```
     /// use phong::shading::{Gouraud, Triangle};
@@ -98,7 +101,15 @@ impl Gouraud {
     #[must_use]
     pub fn at(&self, bary: Vec3) -> Rgb {
         let [a, b, c] = self.colors;
-        a * bary.x + b * bary.y + c * bary.z
+        let mix = a * bary.x + b * bary.y + c * bary.z;
+        if mix.is_nan() { self.at_limit(bary) } else { mix }
+    }
+
+    /// The cold path of [`at`](Gouraud::at): `∞·0 → 0` channel by channel.
+    #[cold]
+    fn at_limit(&self, bary: Vec3) -> Rgb {
+        let [a, b, c] = self.colors;
+        a.mul_limit(Rgb::splat(bary.x)) + b.mul_limit(Rgb::splat(bary.y)) + c.mul_limit(Rgb::splat(bary.z))
     }
 }
 

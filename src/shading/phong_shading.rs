@@ -1,6 +1,6 @@
 //! Phong shading (1975): interpolate the normal, renormalise, evaluate the model per sample.
 
-use super::triangle::{Triangle, interpolate_normal};
+use super::triangle::{Triangle, interpolate_normal, interpolate_position};
 use crate::{Lighting, Material, Rgb};
 use glam::Vec3;
 
@@ -13,7 +13,8 @@ use glam::Vec3;
 ///
 /// At barycentric weights `w = (w₀, w₁, w₂)` (perspective-corrected, summing to 1):
 ///
-/// `N(w) = normalize(w₀·n₀ + w₁·n₁ + w₂·n₂)`, `P(w) = w₀·p₀ + w₁·p₁ + w₂·p₂`,
+/// `N(w) = normalize(w₀·n₀ + w₁·n₁ + w₂·n₂)`, `P(w) = w₀·p₀ + w₁·p₁ + w₂·p₂` (as
+/// [`Triangle::position_at`] evaluates it),
 /// `C(w) = shade(P(w), N(w))`.
 ///
 /// The position matters for point lights and a local viewer; it costs nine
@@ -111,8 +112,7 @@ impl<'a> PhongShading<'a> {
     #[inline]
     #[must_use]
     pub fn at(&self, bary: Vec3) -> Rgb {
-        let [a, b, c] = self.positions;
-        let p = a * bary.x + b * bary.y + c * bary.z;
+        let p = interpolate_position(&self.positions, bary);
         self.lighting.shade(&self.material, p, self.normal_at(bary))
     }
 }

@@ -83,8 +83,11 @@ impl Triangle {
     ///   normals sum to zero, the counter-clockwise winding decides.
     /// - A degenerate triangle (zero area: collinear or coincident corners) has no
     ///   geometric normal: then `normalize(n₀ + n₁ + n₂)`, else the first non-zero vertex
-    ///   normal, else `+z`. So the result is always a unit vector for finite input; NaN
-    ///   in the positions or normals gives NaN.
+    ///   normal, else `+z`. So the result is always a unit vector for finite input, at any
+    ///   scale (where the cross product would over- or underflow f32, the edges are scaled
+    ///   to `[−1, 1]` first). NaN in the positions gives NaN; NaN vertex normals give NaN
+    ///   where they are needed (a degenerate face), and elsewhere leave the winding to
+    ///   decide.
     ///
     /// ```
     /// use phong::shading::Triangle;
@@ -102,6 +105,12 @@ impl Triangle {
         let [n0, n1, n2] = self.normals;
         let sum = n0 + n1 + n2;
         let mut g = (b - a).cross(c - a);
+        let len2 = g.length_squared();
+        // Overflowed (corners beyond ≈ 1e18: ∞ or ∞ − ∞ in the cross product) or underflowed
+        // (edges below ≈ 1e-19): the same cross product of edges scaled to [−1, 1].
+        if !(TINY..f32::INFINITY).contains(&len2) {
+            g = scaled_cross(a, b, c);
+        }
         // `<` rather than `<=`: a zero sum keeps the winding's choice.
         if g.dot(sum) < 0.0 {
             g = -g;
@@ -118,7 +127,11 @@ impl Triangle {
 
     /// The position at barycentric weights `bary = (w₀, w₁, w₂)`: `w₀·p₀ + w₁·p₁ + w₂·p₂`.
     ///
-    /// The weights must sum to 1 (perspective-corrected, see [`Triangle`]).
+    /// The weights must sum to 1 (perspective-corrected, see [`Triangle`]); the sum is
+    /// evaluated as `p₀ + w₁·(p₁ − p₀) + w₂·(p₂ − p₀)` (so `w₀` is not read), which is
+    /// exactly `p₀` at `(1, 0, 0)` and on a face whose corners coincide, where the weighted
+    /// sum rounds off the corner by an ulp. Where an edge overflows f32 (corners of opposite
+    /// sign beyond ≈ 1.7e38) the weighted sum is used instead.
     ///
     /// ```
     /// use phong::shading::Triangle;
@@ -129,8 +142,7 @@ impl Triangle {
     #[inline]
     #[must_use]
     pub fn position_at(&self, bary: Vec3) -> Vec3 {
-        let [a, b, c] = self.positions;
-        a * bary.x + b * bary.y + c * bary.z
+        interpolate_position(&self.positions, bary)
     }
 
     /// The Phong-shading normal at `bary`: `normalize(w₀·n₀ + w₁·n₁ + w₂·n₂)`, or the
@@ -139,7 +151,8 @@ impl Triangle {
     /// The vertex normals are used as stored (unit, see [`Triangle`]). The sum `m` is
     /// treated as cancelled when `‖m‖ < 10⁻⁴·(|w₀| + |w₁| + |w₂|)`: opposite vertex normals
     /// meeting halfway, where no direction can be trusted. Output: a unit vector for every
-    /// finite input, never zero; NaN in, NaN out.
+    /// finite input, never zero, whatever the scale of the weights (where `‖m‖²` would
+    /// under- or overflow f32, `m` is divided by `|w₀| + |w₁| + |w₂|` first); NaN in, NaN out.
     ///
     /// ```
     /// use phong::shading::Triangle;
@@ -173,20 +186,71 @@ fn degenerate_face_normal(sum: Vec3, normals: [Vec3; 3]) -> Vec3 {
     unit_or(sum, unit_or(n0, unit_or(n1, unit_or(n2, Vec3::Z))))
 }
 
+/// `(p₁ − p₀) × (p₂ − p₀)` with the edges scaled to `[−1, 1]` (the cold path of
+/// [`Triangle::face_normal`]): a finite, normal-sized vector along the face normal for any
+/// finite corners, zero for a degenerate face, NaN for NaN corners.
+#[cold]
+fn scaled_cross(a: Vec3, b: Vec3, c: Vec3) -> Vec3 {
+    let (mut e1, mut e2) = (b - a, c - a);
+    if !(e1.is_finite() && e2.is_finite()) {
+        // Corners of opposite sign beyond f32::MAX/2: halve first (exact but for subnormals,
+        // which do not matter at this scale).
+        (e1, e2) = (b * 0.5 - a * 0.5, c * 0.5 - a * 0.5);
+    }
+    let m = e1.abs().max_element().max(e2.abs().max_element());
+    if m > 0.0 && m.is_finite() { (e1 / m).cross(e2 / m) } else { e1.cross(e2) }
+}
+
+/// The interpolated position `p₀ + w₁·(p₁ − p₀) + w₂·(p₂ − p₀)` (see
+/// [`Triangle::position_at`]).
+#[inline(always)]
+pub(crate) fn interpolate_position(positions: &[Vec3; 3], bary: Vec3) -> Vec3 {
+    let [a, b, c] = *positions;
+    let p = a + (b - a) * bary.y + (c - a) * bary.z;
+    if p.is_finite() { p } else { weighted_position(positions, bary) }
+}
+
+/// `w₀·p₀ + w₁·p₁ + w₂·p₂`: where an edge of [`interpolate_position`] overflowed (or
+/// the input is not finite).
+#[cold]
+fn weighted_position(positions: &[Vec3; 3], bary: Vec3) -> Vec3 {
+    let [a, b, c] = *positions;
+    a * bary.x + b * bary.y + c * bary.z
+}
+
+/// Below this `‖m‖²` the square root and division of a normalisation lose bits to
+/// subnormals; above it, `m/√‖m‖²` is unit to a few ulp.
+const TINY: f32 = f32::MIN_POSITIVE / f32::EPSILON;
+
 /// `normalize(Σ wᵢ·nᵢ)`, or `face` where the sum cancels (see [`Triangle::normal_at`]).
 #[inline(always)]
 pub(crate) fn interpolate_normal(normals: &[Vec3; 3], bary: Vec3, face: Vec3) -> Vec3 {
     let m = normals[0] * bary.x + normals[1] * bary.y + normals[2] * bary.z;
     let len2 = m.length_squared();
     let scale = bary.abs().element_sum();
-    // Written so that a NaN `len2` fails the test and reaches the NaN check.
-    if len2 > CANCELLED * scale * scale && len2.is_finite() {
+    // Written so that a NaN `len2` fails the test and reaches the cold path.
+    if len2 > CANCELLED * scale * scale && (TINY..f32::INFINITY).contains(&len2) {
         m / math::sqrt(len2)
-    } else if m.is_nan() {
-        m
     } else {
-        face
+        interpolate_normal_scaled(normals, bary, face, m, scale)
     }
+}
+
+/// The cold path of [`interpolate_normal`]: NaN, cancelled, or weights so small or large
+/// that `‖m‖²` under- or overflows; then `m` is recomputed with the weights divided by
+/// their sum of magnitudes.
+#[cold]
+fn interpolate_normal_scaled(normals: &[Vec3; 3], bary: Vec3, face: Vec3, m: Vec3, scale: f32) -> Vec3 {
+    if m.is_nan() {
+        return m;
+    }
+    if !(scale > 0.0 && scale.is_finite()) {
+        return face;
+    }
+    let w = bary / scale;
+    let m = normals[0] * w.x + normals[1] * w.y + normals[2] * w.z;
+    let len2 = m.length_squared();
+    if len2 > CANCELLED && (TINY..f32::INFINITY).contains(&len2) { m / math::sqrt(len2) } else { face }
 }
 
 /// `v / ‖v‖`, or `fallback` when `v` is zero or too short (or too long) to normalise in
