@@ -10,6 +10,7 @@ mod brdf_common;
 
 use brdf_common::*;
 use glam::{DVec3, Vec3};
+use phong::Rgb;
 use phong::brdf::{self as b32, BlinnPhongNorm};
 use phong::f64::brdf as b64;
 use proptest::prelude::*;
@@ -196,4 +197,87 @@ fn pdf_and_brdf_underflow_together() {
             assert!(fb == 0.0 || pb > 0.0, "n = {n}, L = {l}: Blinn-Phong f = {fb}, pdf = {pb}");
         }
     }
+}
+
+/// A small deterministic generator (SplitMix64): the stress test below needs millions of
+/// configurations, more than proptest's shrinking can afford.
+struct Mix(u64);
+impl Mix {
+    fn next(&mut self) -> f32 {
+        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+        ((z ^ (z >> 31)) >> 40) as f32 / (1u64 << 24) as f32
+    }
+    /// A unit direction with elevation `10^(−e)` above the xy plane, `e` up to 12, at
+    /// azimuth `φ`: grazing configurations, and the subnormal-prone powers of tiny cosines.
+    fn grazing(&mut self, phi: f32) -> Vec3 {
+        let z = 10f32.powf(-12.0 * self.next());
+        let r = (1.0 - z * z).max(0.0).sqrt();
+        Vec3::new(r * phi.cos(), r * phi.sin(), z).normalize()
+    }
+}
+
+/// Regression for the fuzzer's 106 in 3.0 M: `pdf = 0` where `f_r > 0`, from (a) a
+/// density constant below 1 times a subnormal power, which rounded to 0, and (b) grazing
+/// `L ≈ −V`, where `V·H = v.dot(h)` cancelled to ≤ 0.
+#[test]
+fn pdf_is_positive_wherever_the_brdf_is_at_grazing_angles() {
+    let mut r = Mix(0x7064_6630);
+    let kinds = [
+        b32::Brdf::new(Rgb::splat(0.5), Rgb::splat(0.5), 1.0, b32::SpecularLobe::ModifiedPhong).unwrap(),
+        b32::Brdf::new(Rgb::BLACK, Rgb::splat(0.9), 1.0, b32::SpecularLobe::default()).unwrap(),
+    ];
+    let mut bad = Vec::new();
+    let mut cases = 0u64;
+    for _ in 0..250_000 {
+        let phi = 2.0 * core::f32::consts::PI * r.next();
+        let v = r.grazing(phi);
+        // L opposite V (to within 1e-3 rad in azimuth) half of the time, anywhere otherwise.
+        let dphi = if r.next() < 0.5 { core::f32::consts::PI + (r.next() - 0.5) * 2e-3 } else { 6.3 * r.next() };
+        let l = r.grazing(phi + dphi);
+        let n = [0.0, 0.5, 2.0, 5.0, 20.0, 1e3][(r.next() * 6.0) as usize];
+        cases += 1;
+        let checks = [
+            ("cosine", b32::lambert(Vec3::Z, l, v), b32::cosine_pdf(Vec3::Z, l)),
+            ("modified Phong", b32::modified_phong(Vec3::Z, l, v, n), b32::modified_phong_pdf(Vec3::Z, l, v, n)),
+            (
+                "Blinn-Phong",
+                b32::blinn_phong(Vec3::Z, l, v, n, BlinnPhongNorm::Exact),
+                b32::blinn_phong_pdf(Vec3::Z, l, v, n),
+            ),
+        ];
+        for (name, f, p) in checks {
+            if f > 0.0 && (p <= 0.0 || p.is_nan()) && bad.len() < 20 {
+                bad.push(format!("{name}: n = {n}, L = {l:?}, V = {v:?}: f_r = {f:e}, pdf = {p:e}"));
+            }
+        }
+        for m in &kinds {
+            let m = b32::Brdf::new(m.diffuse(), m.specular(), n, m.lobe()).unwrap();
+            let (f, p) = (m.eval(Vec3::Z, l, v).max_channel(), m.pdf(Vec3::Z, l, v));
+            if f > 0.0 && (p <= 0.0 || p.is_nan()) && bad.len() < 20 {
+                bad.push(format!("Brdf {:?}: n = {n}, L = {l:?}, V = {v:?}: f_r = {f:e}, pdf = {p:e}", m.lobe()));
+            }
+        }
+    }
+    assert!(bad.is_empty(), "{} of {cases} configurations:\n{}", bad.len(), bad.join("\n"));
+}
+
+#[test]
+fn subnormal_powers_keep_a_positive_pdf() {
+    // (n+1)/(2π) < ½ for n = 2: times the least subnormal power it rounded to 0, while
+    // f_r's (n+2)/(2π) ≈ 0.64 rounds up to the least subnormal.
+    let z = 3.7e-23_f32; // z² ≈ 1.4e-45, the least subnormal
+    let l = Vec3::new((1.0 - z * z).sqrt(), 0.0, z);
+    let f = b32::modified_phong(Vec3::Z, l, Vec3::Z, 2.0);
+    assert!(f > 0.0, "{f:e}");
+    assert!(b32::modified_phong_pdf(Vec3::Z, l, Vec3::Z, 2.0) > 0.0);
+    // N·L = 2⁻¹⁴⁹: N·L/π rounded to 0 where Lambert's 1/π is not.
+    let l = Vec3::new(1.0, 0.0, f32::from_bits(1));
+    assert!(b32::lambert(Vec3::Z, l, Vec3::Z) > 0.0);
+    assert_eq!(b32::cosine_pdf(Vec3::Z, l), f32::from_bits(1));
+    let m = b32::Brdf::new(Rgb::splat(0.5), Rgb::splat(0.5), 2.0, b32::SpecularLobe::ModifiedPhong).unwrap();
+    assert!(m.eval(Vec3::Z, l, Vec3::Z).max_channel() > 0.0);
+    assert!(m.pdf(Vec3::Z, l, Vec3::Z) > 0.0);
 }

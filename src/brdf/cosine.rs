@@ -2,12 +2,14 @@
 //! [`lambert`](super::lambert) BRDF, whose integrand `f_r·(N·L)` is proportional to `N·L`.
 
 use super::super::real::{Real, Vec3, consts};
+use super::hemisphere::positive_product;
 use super::sampling::{Sample, cosine_direction};
 
 /// The density of [`sample_cosine`]: `max(N·L, 0)/π` (sr⁻¹).
 ///
 /// - `n`: unit normal; `l`: unit direction away from the surface.
-/// - Output in [0, 1/π]; 0 where `N·L ≤ 0` (and for NaN). It integrates to 1 over the
+/// - Output in [0, 1/π]; 0 where `N·L ≤ 0` (and for NaN), > 0 (at least the least
+///   positive float) where `N·L > 0`, even for a subnormal `N·L`. It integrates to 1 over the
 ///   hemisphere. With it, a Lambertian sample's weight `f_r·(N·L)/pdf` is exactly `kd`.
 ///
 /// ```
@@ -21,7 +23,8 @@ use super::sampling::{Sample, cosine_direction};
 #[must_use]
 pub fn cosine_pdf(n: Vec3, l: Vec3) -> Real {
     let c = n.dot(l);
-    if c > 0.0 { c * consts::FRAC_1_PI } else { 0.0 }
+    // A subnormal N·L must not round to a zero density (Lambert's f_r = 1/π is > 0 there).
+    if c > 0.0 { positive_product(consts::FRAC_1_PI, c) } else { 0.0 }
 }
 
 /// A direction about `n` with density `cos θ/π`, from two uniforms `u ∈ [0, 1)²`.

@@ -1,9 +1,9 @@
 //! Importance sampling of the two glossy lobes, and their pdfs: the modified Phong lobe
 //! about the mirror direction, and the Blinn-Phong lobe through its half vector.
 
+use super::super::direction::length_and_unit;
 use super::super::real::{Real, Vec3, consts};
-use super::blinn_phong::half_vector;
-use super::hemisphere::{both_above, is_positive};
+use super::hemisphere::{both_above, is_positive, positive_product};
 use super::modified_phong::mirror_cosine;
 use super::power::lobe_pow;
 use super::sampling::{Sample, power_cosine_direction};
@@ -23,7 +23,8 @@ fn power_cosine_constant(m: Real) -> Real {
 /// - `n`: unit normal; `l`, `v`: unit directions away from the surface; `shininess`:
 ///   finite, ≥ 0 (negative read as 0).
 /// - Output ≥ 0; > 0 wherever [`modified_phong`](super::modified_phong) is > 0 (both read
-///   the same cosine through the same power). It integrates over the upper hemisphere to
+///   the same cosine through the same power, and a product that would underflow to 0 is
+///   returned as the least positive float). It integrates over the upper hemisphere to
 ///   the probability that the sampler returns `Some`: 1 when `V = N`, less where the lobe
 ///   about `R_V` dips below the horizon.
 ///
@@ -40,7 +41,7 @@ pub fn modified_phong_pdf(n: Vec3, l: Vec3, v: Vec3, shininess: Real) -> Real {
     let Some((n_dot_l, n_dot_v)) = both_above(n, l, v) else { return 0.0 };
     let m = shininess.max(0.0);
     if m > 0.0 {
-        power_cosine_constant(m) * lobe_pow(mirror_cosine(l, v, n_dot_l, n_dot_v), m)
+        positive_product(power_cosine_constant(m), lobe_pow(mirror_cosine(l, v, n_dot_l, n_dot_v), m))
     } else {
         0.5 * consts::FRAC_1_PI
     }
@@ -92,10 +93,13 @@ pub fn sample_modified_phong(n: Vec3, v: Vec3, shininess: Real, u: [Real; 2]) ->
 /// `pdf(L) = (n+1)/(2π)·max(N·H, 0)^n / (4·(V·H))` with `H = normalize(L + V)`, where
 /// `N·L > 0` and `N·V > 0`; 0 elsewhere. The first factor is the density of `H`, the
 /// second the Jacobian `dω_H/dω_L = 1/(4 V·H)` of the reflection `L = 2(V·H)H − V`.
+/// `V·H` is evaluated as `‖L + V‖/2` (equal for unit `L`, `V`), which does not cancel
+/// for grazing `L ≈ −V` as the dot product does.
 ///
 /// - `n`: unit normal; `l`, `v`: unit directions away from the surface; `shininess`:
 ///   finite, ≥ 0 (negative read as 0).
-/// - Output ≥ 0; > 0 wherever [`blinn_phong`](super::blinn_phong) is > 0. It integrates
+/// - Output ≥ 0; > 0 wherever [`blinn_phong`](super::blinn_phong) is > 0 (the same `N·H`
+///   through the same power; no underflow to 0, no cancelling `V·H`). It integrates
 ///   over the upper hemisphere to the probability that the sampler returns `Some`
 ///   (`1 − 2^(−(n+1)/2)` at `V = N`: the half vectors more than 45° from `N` reflect `V`
 ///   below the horizon).
@@ -113,12 +117,15 @@ pub fn blinn_phong_pdf(n: Vec3, l: Vec3, v: Vec3, shininess: Real) -> Real {
         return 0.0;
     }
     let m = shininess.max(0.0);
-    let h = half_vector(l, v);
-    let v_dot_h = v.dot(h);
+    // V·H = (1 + L·V)/‖L + V‖ = ‖L + V‖/2 for unit L, V: positive whenever H exists. The dot
+    // product `v.dot(h)` cancels for grazing L ≈ −V and rounded to ≤ 0 there, which made
+    // the pdf 0 where f_r (through N·H) is not.
+    let (len, h) = length_and_unit(l + v);
+    let v_dot_h = 0.5 * len;
     if !is_positive(v_dot_h) {
         return 0.0;
     }
-    power_cosine_constant(m) * lobe_pow(n.dot(h), m) / (4.0 * v_dot_h)
+    positive_product(power_cosine_constant(m) / (4.0 * v_dot_h), lobe_pow(n.dot(h), m))
 }
 
 /// A direction `L` for the Blinn-Phong lobe seen from `V`, from two uniforms in [0, 1).

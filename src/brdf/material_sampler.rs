@@ -7,7 +7,7 @@ use super::super::rgb::Rgb;
 use super::blinn_phong::{BlinnPhongNorm, blinn_phong};
 use super::cosine::{cosine_pdf, sample_cosine};
 use super::energy::{EnergyError, check_energy, conserve_energy};
-use super::hemisphere::{both_above, is_positive};
+use super::hemisphere::{LEAST_POSITIVE, both_above, is_positive};
 use super::lobe_sampling::{blinn_phong_pdf, modified_phong_pdf, sample_blinn_phong, sample_modified_phong};
 use super::modified_phong::modified_phong;
 use core::fmt;
@@ -356,7 +356,10 @@ impl Brdf {
         } else {
             0.0
         };
-        p * spec + (1.0 - p) * cosine_pdf(n, l)
+        let mix = p * spec + (1.0 - p) * cosine_pdf(n, l);
+        // A weight times a tiny density can underflow: the mixture stays > 0 wherever its
+        // diffuse part is (every L above the surface, when p < 1).
+        if mix == 0.0 && p < 1.0 { LEAST_POSITIVE } else { mix }
     }
 
     /// Draws `L` from the material for the viewer `V`, from two uniforms in [0, 1).
