@@ -106,3 +106,29 @@ fn combined_sampler_estimates_the_albedo() {
         assert!((mean - want).abs() < 5.0 * se + 1e-4, "{lobe:?}, n = {n}: MC {mean} ± {se}, quadrature {want}");
     }
 }
+
+#[test]
+fn rescaling_handles_sums_that_overflow() {
+    // Regression: kd + ks = 2e38 + 2e38 overflowed to ∞ and `conserve_energy` (and so
+    // `Brdf::new_rescaled`) returned the material unchanged, far from conserving energy.
+    let (kd, ks) = conserve_energy(Rgb::splat(2e38), Rgb::splat(2e38));
+    assert_eq!((kd, ks), (Rgb::splat(0.5), Rgb::splat(0.5)));
+    let m =
+        Brdf::new_rescaled(Rgb::new(3e38, 1.0, 0.0), Rgb::new(3e38, 2.0, 1e38), 10.0, SpecularLobe::default()).unwrap();
+    assert!(check_energy(m.diffuse(), m.specular()).is_ok(), "{m:?}");
+    assert_eq!((m.diffuse().r, m.specular().r), (0.5, 0.5));
+    // Huge but not overflowing: divided by s, not multiplied by a subnormal 1/s.
+    // (1/s ≈ 3.2e-39 is subnormal here.)
+    let (kd, ks) = conserve_energy(Rgb::new(3e38, 0.0, 0.0), Rgb::new(1e37, 0.0, 0.0));
+    assert!(check_energy(kd, ks).is_ok(), "{kd:?} {ks:?}");
+    let want = 3e38_f64 / (3e38_f64 + 1e37_f64);
+    assert!((f64::from(kd.r) - want).abs() <= 1e-7 && (f64::from(kd.r + ks.r) - 1.0).abs() <= 2e-7, "{kd:?} {ks:?}");
+}
+
+#[test]
+fn specular_probability_is_the_channel_mean_not_luminance() {
+    // The documented weight (docs/brdf.md, "Combined sampler"): channel means, 0.5 here;
+    // Mitsuba 0.6's luminance weight would be 0.4657.
+    let m = Brdf::new(Rgb::new(0.5, 0.3, 0.1), Rgb::new(0.2, 0.3, 0.4), 10.0, SpecularLobe::ModifiedPhong).unwrap();
+    assert!((m.specular_probability() - 0.5).abs() < 1e-7, "{}", m.specular_probability());
+}

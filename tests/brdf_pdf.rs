@@ -281,3 +281,49 @@ fn subnormal_powers_keep_a_positive_pdf() {
     assert!(m.eval(Vec3::Z, l, Vec3::Z).max_channel() > 0.0);
     assert!(m.pdf(Vec3::Z, l, Vec3::Z) > 0.0);
 }
+
+#[test]
+fn cosine_samples_stay_above_the_stated_floor() {
+    // Regression: the docs promised N·L ≥ 2⁻¹² in f32; the frame's rounding and the dot
+    // product's take up to a few 2⁻²⁴ off that (measured 2.4386e-4 < 2⁻¹² = 2.4414e-4).
+    // The stated floor is 2⁻¹² − 2⁻²¹.
+    let floor = 2f32.powi(-12) - 2f32.powi(-21);
+    let mut r = Mix(0x636f_7331);
+    let mut lowest = f32::INFINITY;
+    for _ in 0..400_000 {
+        let n = Vec3::new(r.next() - 0.5, r.next() - 0.5, r.next() - 0.5);
+        if n.length_squared() < 1e-4 {
+            continue;
+        }
+        let n = n.normalize();
+        for u0 in [1.0 - f32::EPSILON / 2.0, 1.0 - f32::EPSILON] {
+            let s = b32::sample_cosine(n, [u0, r.next()]).expect("a unit normal always gives a sample");
+            lowest = lowest.min(n.dot(s.direction));
+        }
+    }
+    println!("lowest N·L: {lowest:e} (floor {floor:e})");
+    assert!(lowest >= floor, "N·L = {lowest:e} below the stated {floor:e}");
+}
+
+#[test]
+fn naive_power_cosine_inversion_takes_as_few_values_as_documented() {
+    // The figure quoted in `sampling.rs` for the naive f32 `u^(1/(m+1))` (the docs once
+    // said "about 40" at m = 10⁴). `powf` is monotone here, so counting changes along
+    // increasing u counts distinct values; std and libm may differ by an ulp: ±1 %.
+    let distinct = |m: f32| {
+        let e = 1.0 / (m + 1.0);
+        let mut prev = f32::NAN;
+        let mut count = 0u32;
+        for k in 0u32..1 << 24 {
+            let y = (k as f32 / 16_777_216.0).powf(e);
+            if y != prev {
+                count += 1;
+                prev = y;
+            }
+        }
+        count
+    };
+    let (a, b) = (distinct(1e4), distinct(1e6));
+    assert!((16_950..=17_300).contains(&a), "m = 1e4: {a} distinct values");
+    assert!((245..=255).contains(&b), "m = 1e6: {b} distinct values");
+}

@@ -35,7 +35,9 @@ pub fn cosine_pdf(n: Vec3, l: Vec3) -> Real {
 ///
 /// - `n`: unit normal; `u`: two independent uniforms in [0, 1) (the caller's random
 ///   source; values outside [0, 1) are not checked and give some direction).
-/// - Output: `Some` with a unit `direction`, `N·L ≥ 2^−12` (in f32), and
+/// - Output: `Some` with a unit `direction`, `N·L ≥ 2⁻¹² − 2⁻²¹ ≈ 2.4366e-4` (in f32:
+///   the local `cos θ = √(1 − u₀)` is ≥ `2⁻¹²` for `u₀ < 1`, and rotating it into the frame
+///   of `n` and taking `N·L` round it by a few `2⁻²⁴`; measured lowest 2.4382e-4), and
 ///   `pdf = cosine_pdf(n, direction) > 0`; `None` only if `n` is not a unit vector
 ///   badly enough that the direction lands at or below the surface (or holds NaN).
 ///

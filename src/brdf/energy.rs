@@ -103,14 +103,18 @@ pub fn check_energy(kd: Rgb, ks: Rgb) -> Result<(), EnergyError> {
 /// The reflectances scaled down, both by the same factor, just enough that
 /// `kd + ks ≤ 1` in every channel; unchanged if they already conserve energy.
 ///
-/// `s = max over channels of (kd + ks)`; for `s > 1` both are multiplied by `1/s` (and, if
-/// rounding leaves a sum a hair above 1, by one ulp less), so the brightest channel
-/// reflects exactly up to 1 and the hue and the diffuse/specular ratio are kept. This is
-/// the rescale of Mitsuba 0.6's `phong` plugin, except that Mitsuba divides by
-/// `max(kd) + max(ks)`, which can shrink more than needed when the two peak in different
-/// channels. The result always passes [`check_energy`].
+/// `s = max over channels of (kd + ks)`; for `s > 1` both are divided by `s` (and, if
+/// rounding leaves a sum a hair above 1, multiplied by one ulp less than 1), so the
+/// brightest channel reflects exactly up to 1 and the hue and the diffuse/specular ratio
+/// are kept. `s` is formed as `2·max(kd/2 + ks/2)`, so reflectances whose sum overflows
+/// f32 (`kd = ks = 2e38`) are rescaled too. Mitsuba 0.6 (`BSDF::ensureEnergyConservation`,
+/// used by its `phong` plugin) divides by the same `s` for constant colours (for textures,
+/// by the largest channel of the sum of their per-channel maxima) and then multiplies by
+/// 0.99 as a safety margin; this function scales exactly to 1 instead. The result always
+/// passes [`check_energy`].
 ///
-/// `kd`, `ks`: finite and ≥ 0 (not checked; NaN channels are returned as they are).
+/// `kd`, `ks`: finite and ≥ 0 (not checked; NaN or infinite channels are returned as they
+/// are).
 ///
 /// ```
 /// use phong::brdf::{check_energy, conserve_energy};
@@ -123,18 +127,23 @@ pub fn check_energy(kd: Rgb, ks: Rgb) -> Result<(), EnergyError> {
 /// ```
 #[must_use]
 pub fn conserve_energy(kd: Rgb, ks: Rgb) -> (Rgb, Rgb) {
-    let s = (kd + ks).max_channel();
-    if s <= 1.0 || !s.is_finite() {
+    // Halved, the sum cannot overflow for finite channels (kd + ks = 2e38 + 2e38 was ∞
+    // and the material came back unchanged); halving is exact above the subnormals.
+    let (hd, hs) = (kd * 0.5, ks * 0.5);
+    let half = (hd + hs).max_channel();
+    if half <= 0.5 || !half.is_finite() {
         return (kd, ks);
     }
-    let mut k = 1.0 / s;
+    // Divide rather than multiply by 1/s: 1/s is subnormal (and inexact) for s > 2¹²⁶.
+    let div = |c: Rgb| Rgb::new(c.r / half, c.g / half, c.b / half);
+    let (mut d, mut p) = (div(hd), div(hs));
     for _ in 0..4 {
-        if check_energy(kd * k, ks * k).is_ok() {
+        if check_energy(d, p).is_ok() {
             break;
         }
-        k *= 1.0 - Real::EPSILON;
+        (d, p) = (d * (1.0 - Real::EPSILON), p * (1.0 - Real::EPSILON));
     }
-    (kd * k, ks * k)
+    (d, p)
 }
 
 #[cfg(test)]
@@ -161,5 +170,11 @@ mod tests {
             assert!(check_energy(kd, ks).is_ok(), "s = {s}: {kd:?} {ks:?}");
             assert!((kd.r + ks.r - 1.0).abs() < 4.0 * Real::EPSILON, "s = {s}");
         }
+        // kd + ks overflows: 2e38 + 2e38 = ∞ was returned unchanged. Now halved: ½ each.
+        let (kd, ks) = conserve_energy(Rgb::splat(2e38), Rgb::splat(2e38));
+        assert_eq!((kd, ks), (Rgb::splat(0.5), Rgb::splat(0.5)));
+        let (kd, ks) = conserve_energy(Rgb::new(Real::MAX, 1.0, 0.0), Rgb::new(Real::MAX, 0.0, 3.0));
+        assert!(check_energy(kd, ks).is_ok(), "{kd:?} {ks:?}");
+        assert_eq!((kd.r, ks.r), (0.5, 0.5));
     }
 }

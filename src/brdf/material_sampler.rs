@@ -151,10 +151,13 @@ impl BrdfSample {
 /// gathers). `kd` and `ks` are linear-RGB reflectances; see [`check_energy`](super::check_energy).
 ///
 /// The combined sampler picks the specular lobe with probability
-/// `p_s = mean(ks) / (mean(kd) + mean(ks))` (0 when both are black), as Mitsuba 0.6's
-/// `phong` plugin, and reuses the first uniform for the chosen lobe (`u₀/p_s` or
+/// `p_s = mean(ks) / (mean(kd) + mean(ks))` over the channels (0 when both are black), and
+/// reuses the first uniform for the chosen lobe (`u₀/p_s` or
 /// `(u₀ − p_s)/(1 − p_s)`), so two uniforms suffice; its pdf is the mixture
-/// `p_s·pdf_spec + (1 − p_s)·pdf_diffuse`.
+/// `p_s·pdf_spec + (1 − p_s)·pdf_diffuse`. (Mitsuba 0.6's `phong` plugin weights by the
+/// luminance of `kd` and `ks` instead; measured over coloured materials, that lowers the
+/// variance only at normal incidence and raises the summed per-channel variance in most
+/// configurations: see `docs/brdf.md`, "Combined sampler".)
 ///
 /// ```
 /// use phong::brdf::{BlinnPhongNorm, Brdf, SpecularLobe};

@@ -39,7 +39,9 @@ pub struct Sample {
 ///
 /// Malley's method with the polar map of the disk: a uniform point of the unit disk
 /// (`r = √u₀`, `φ = 2πu₁`) projected up to the hemisphere, `cos θ = √(1 − u₀)`.
-/// `1 − u₀` is exact for `u₀ ≥ 1/2` and `u₀ < 1` keeps `cos θ ≥ 2^−12` in f32.
+/// `1 − u₀` is exact for `u₀ ≥ 1/2` and `u₀ < 1` keeps the local `cos θ ≥ 2⁻¹²` in f32
+/// (the world-space `N·L` is that up to the frame's rounding, see
+/// [`sample_cosine`](super::sample_cosine)).
 #[inline(always)]
 pub(super) fn cosine_direction(axis: Vec3, u: [Real; 2]) -> Vec3 {
     let r = math::sqrt(u[0]);
@@ -55,8 +57,10 @@ pub(super) fn cosine_direction(axis: Vec3, u: [Real; 2]) -> Vec3 {
 /// `cos α = (1 − u₀)^(1/(m+1))`. Written as `1 − cos α = −expm1(ln(1 − u₀)/(m+1))`,
 /// with `ln(1 − u₀) = ln_1p(−u₀)`, it keeps full relative precision in `1 − cos α`
 /// and so in `sin α = √((1 − cos α)(1 + cos α))` for sharp lobes, where `cos α` rounds to
-/// a few values next to 1 (at `m = 10⁴` in f32, `u^(1/(m+1))` takes only about 40
-/// distinct values over the whole lobe; this form resolves it to full precision).
+/// a few values next to 1 (in f32, over the 2²⁴ uniforms `u = k/2²⁴`, the naive
+/// `u^(1/(m+1))` takes about 17 100 distinct values at `m = 10⁴` and 250 at `m = 10⁶`,
+/// and its smallest step off the axis, `cos α = 1 − 2⁻²⁴`, is already `sin α ≈ 3.5e-4`;
+/// this form resolves the lobe to full precision).
 /// `m = 0` gives the uniform hemisphere.
 #[inline(always)]
 pub(super) fn power_cosine_direction(axis: Vec3, m: Real, u: [Real; 2]) -> Vec3 {
