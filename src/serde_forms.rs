@@ -12,7 +12,11 @@
 //!
 //! Round trips are exact: a serialised direction is already unit length, and is kept as
 //! stored when it is unit to within 4 ulps (normalising it again could move it by one
-//! ulp); any other direction is normalised, as the constructors do.
+//! ulp); any other direction is normalised, as the constructors do. In `phong::f64` a
+//! direction that is an f32 value widened (a light converted from the f32 API keeps its
+//! f32 unit direction) is kept when it is unit to within 4 f32 ulps. A spot's cached
+//! `cos(cutoff)` is not serialised but recomputed, so a spot widened from f32 comes back
+//! with the f64 cosine of its (exact) cutoff in place of the widened f32 cosine.
 
 use super::direction::unit_or_zero;
 use super::error::ParameterError;
@@ -24,10 +28,18 @@ use crate::lobe::Lobe;
 use serde::{Deserialize, Serialize};
 
 /// `v` if it is unit length to within 4 ulps of 1 (as every stored direction is), else
-/// `v / ‖v‖` (or zero), as the constructors do.
+/// `v / ‖v‖` (or zero), as the constructors do. In f64, an f32 direction widened exactly
+/// (`From<phong::Light>`) is unit only to f32's 4 ulps, and is kept too.
 fn unit_as_stored(v: Vec3) -> Vec3 {
     // |‖v‖² − 1| ≤ 4ε: normalising again would change v by at most an ulp; keep it exact.
-    if (v.length_squared() - 1.0).abs() <= 4.0 * Real::EPSILON { v } else { unit_or_zero(v) }
+    let off = (v.length_squared() - 1.0).abs();
+    if off <= 4.0 * Real::EPSILON || (off <= 4.0 * Real::from(f32::EPSILON) && is_f32(v)) { v } else { unit_or_zero(v) }
+}
+
+/// Whether every component of `v` is an f32 value (always, in the f32 instantiation).
+#[allow(clippy::unnecessary_cast, reason = "an identity in the f32 instantiation, a narrowing test in the f64 one")]
+fn is_f32(v: Vec3) -> bool {
+    v.to_array().iter().all(|&c| Real::from(c as f32) == c)
 }
 
 /// The serialised form of a [`Material`]: its six properties, by name.

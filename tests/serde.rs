@@ -107,3 +107,33 @@ fn invalid_values_are_refused() {
     let e = serde_json::from_str::<Light>(no_attenuation).unwrap_err().to_string();
     assert!(e.contains("attenuation"), "{e}");
 }
+
+proptest! {
+    /// Regression: an f32 light widened to f64 (`From<phong::Light>`) keeps its f32 unit
+    /// direction, which is unit only to f32 precision; deserialising renormalised it in f64,
+    /// so the round trip moved the direction.
+    #[test]
+    fn widened_f32_lights_round_trip_in_f64(to_light in direction(), c in rgb(), axis in direction(), cutoff in 0.0f32..1.5, e in 0.0f32..64.0) {
+        let sun: phong::f64::Light = Light::directional(to_light, c).into();
+        prop_assert_eq!(round_trip(&sun), sun);
+        let lamp: phong::f64::Light = Light::point(to_light * 10.0, c).with_attenuation(1.0, 0.25, 0.125).unwrap().into();
+        prop_assert_eq!(round_trip(&lamp), lamp);
+        // A spot keeps its axis, cutoff and exponent exactly; its cached cos(cutoff) is
+        // recomputed in f64 on the way in (the widened one is the f32 cosine).
+        let spot: phong::f64::Light = Light::point(to_light * 10.0, c).with_spot(axis, cutoff, e).unwrap().into();
+        let back = round_trip(&spot);
+        prop_assert_eq!((back.source(), back.color(), back.attenuation()), (spot.source(), spot.color(), spot.attenuation()));
+        let (a, b) = (back.spot().unwrap(), spot.spot().unwrap());
+        prop_assert_eq!((a.direction(), a.cutoff(), a.exponent()), (b.direction(), b.cutoff(), b.exponent()));
+    }
+}
+
+#[test]
+fn f64_directions_that_are_not_unit_are_still_normalised() {
+    // The widened-f32 allowance is for f32 values only: an f64 direction off unit by 1e-7
+    // (not an f32 value) is normalised on the way in, as `Light::directional` would.
+    let json = r#"{"source":{"Directional":{"to_light":[0.6,0.0,0.80000004]}},"color":{"r":1.0,"g":1.0,"b":1.0}}"#;
+    let l: phong::f64::Light = serde_json::from_str(json).unwrap();
+    let phong::f64::Source::Directional { to_light } = l.source() else { panic!("{l:?}") };
+    assert!((to_light.length() - 1.0).abs() < 1e-15, "{to_light}");
+}
