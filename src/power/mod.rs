@@ -16,8 +16,8 @@
 //! | [`IntegerWide`] | repeated squaring in f64, integer `n` | 0.50 ulp (6.0e-8) | f32 reference, integer `n` |
 //! | [`Integer`] | repeated squaring in f32, integer `n` | ≈ 0.5·`n`·2⁻²⁴ (2.8e-5 at 1000) | cheapest for integer `n` |
 //! | [`PolyWide`] | `exp2(n·log2 x)`, f64 polynomials | 0.63 ulp (6.0e-8) | f32 reference, any `n` |
-//! | [`PolyFine`] | `exp2(n·log2 x)`, degree 6 / 5 | 5.3e-5 | f16, 10-bit |
-//! | [`PolyFast`] | `exp2(n·log2 x)`, degree 5 / 3 | 5.5e-4 | 8-bit and 10-bit |
+//! | [`PolyFine`] | `exp2(n·log2 x)`, degree 6 / 5 | 5.3e-5 ² | f16, 10-bit |
+//! | [`PolyFast`] | `exp2(n·log2 x)`, degree 5 / 3 | 5.5e-4 ² | 8-bit and 10-bit |
 //! | [`Table`] | 256-interval table, linear interpolation (Mesa) | 1.8e-3 (n = 5) … 4.0 (n = 1000) | comparison only |
 //! | [`Schlick`] | `x / (n − n·x + x)` | 5.3e2 … 1.5e3 | lobe substitute, comparison only |
 //! | [`SphericalGaussian`] | `exp(n·(x − 1))` | 9.9e3 (n = ½) … 4.8e-2 (n = 1000) | lobe substitute, comparison only |
@@ -25,6 +25,12 @@
 //! ¹ Measured against an f64 reference over every f32 in `[1 − 2⁻¹¹, 1]` plus a dense sweep
 //! of `[0, 1]`, for `n` in {0.5, 1, 5, 10, 50, 128, 500, 1000}; see each type and
 //! `docs/accuracy.md` (regenerate with `cargo run --release --example tradeoff`).
+//!
+//! ² For `n ≥ ¼`. For `0 < n < ¼` subnormal bases give up to 3.2 (the bit split does not
+//! rescale them): [`Kernel::error_bound`] states 4 there and [`Precision`] picks
+//! [`PolyWide`] instead. Every stated bound holds at every exponent and base (subnormals
+//! included); `tests/power_contracts.rs` checks the edge exponents down to `1e-6` and up to
+//! `f32::MAX`.
 //!
 //! # How the error is measured
 //! With `r = x^n` computed in f64 from the f32 input `x`, and `k` the kernel's result:
