@@ -516,6 +516,33 @@ proptest! {
     }
 }
 
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(2048))]
+
+    /// The triangle's geometry at every finite scale (issue 12: NaN face normals beyond
+    /// 1e18, non-unit interpolated normals for weights below 1e-18): for finite corners and
+    /// unit vertex normals, the face normal is unit; for finite weights with a non-zero,
+    /// finite sum of magnitudes, so is the interpolated normal; for finite corners and
+    /// weights in [0, 1] summing to 1 the position is finite.
+    #[test]
+    fn geometry_is_unit_at_any_finite_scale(
+        pos in [finite_vec3(), finite_vec3(), finite_vec3()], nor in [unit_vec3(), unit_vec3(), unit_vec3()],
+        bary in finite_vec3(), a in 0.0f32..=1.0, b in 0.0f32..=1.0,
+    ) {
+        let t = Triangle::new(pos, nor);
+        let f = t.face_normal();
+        prop_assert!((f.length() - 1.0).abs() <= 4.0 * f32::EPSILON, "face normal {f} of {t:?}");
+        let scale = bary.abs().element_sum();
+        if scale > 0.0 && scale.is_finite() {
+            let n = t.normal_at(bary);
+            prop_assert!((n.length() - 1.0).abs() <= 4.0 * f32::EPSILON, "normal {n} at {bary:?} of {t:?}");
+        }
+        let (a, b) = if a + b > 1.0 { (1.0 - a, 1.0 - b) } else { (a, b) };
+        let p = t.position_at(Vec3::new(1.0 - a - b, a, b));
+        prop_assert!(p.is_finite(), "position {p} of {t:?}");
+    }
+}
+
 /// Found by the fuzzer (area 4): a light of colour −2e18 (light colours are documented
 /// ≥ 0 but not validated) made the error bounds negative, and `Scheme::cheapest` with a
 /// negative tolerance answered `Flat`, against its docs ("a negative or NaN tolerance:
