@@ -523,7 +523,7 @@ proptest! {
     /// 1e18, non-unit interpolated normals for weights below 1e-18): for finite corners and
     /// unit vertex normals, the face normal is unit; for finite weights with a non-zero,
     /// finite sum of magnitudes, so is the interpolated normal; for finite corners and
-    /// weights in [0, 1] summing to 1 the position is finite.
+    /// weights in [0, 1] summing to 1 the position is finite, and so is the centroid.
     #[test]
     fn geometry_is_unit_at_any_finite_scale(
         pos in [finite_vec3(), finite_vec3(), finite_vec3()], nor in [unit_vec3(), unit_vec3(), unit_vec3()],
@@ -540,6 +540,7 @@ proptest! {
         let (a, b) = if a + b > 1.0 { (1.0 - a, 1.0 - b) } else { (a, b) };
         let p = t.position_at(Vec3::new(1.0 - a - b, a, b));
         prop_assert!(p.is_finite(), "position {p} of {t:?}");
+        prop_assert!(t.centroid().is_finite(), "centroid {} of {t:?}", t.centroid());
     }
 }
 

@@ -189,6 +189,9 @@ fn face_normal_is_unit_at_any_scale() {
     let huge =
         Triangle::new([Vec3::new(-3e38, 0.0, 0.0), Vec3::new(3e38, 0.0, 0.0), Vec3::new(0.0, 3e38, 0.0)], tilted);
     assert_eq!(huge.face_normal(), Vec3::Z);
+    // Corners whose sum overflows: the centroid (where Flat shades) was ∞.
+    let far = Triangle::new([Vec3::splat(3e38), Vec3::splat(3e38), Vec3::new(3e38, 3e38, 0.0)], tilted);
+    assert_eq!(far.centroid(), Vec3::new(3e38, 3e38, 2e38));
     assert!(Triangle::new([Vec3::ZERO, Vec3::X, Vec3::new(f32::NAN, 0.0, 0.0)], tilted).face_normal().is_nan());
 }
 

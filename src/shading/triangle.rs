@@ -62,6 +62,9 @@ impl Triangle {
 
     /// The centroid `(p₀ + p₁ + p₂) / 3`, where flat shading evaluates the model.
     ///
+    /// Finite for finite corners: where the sum overflows f32 (corners beyond ≈ 1.1e38) it
+    /// is formed as `p₀/3 + p₁/3 + p₂/3`.
+    ///
     /// ```
     /// use phong::shading::Triangle;
     /// use glam::Vec3;
@@ -72,7 +75,8 @@ impl Triangle {
     #[must_use]
     pub fn centroid(&self) -> Vec3 {
         let [a, b, c] = self.positions;
-        (a + b + c) / 3.0
+        let g = (a + b + c) / 3.0;
+        if g.is_finite() { g } else { centroid_scaled(a, b, c) }
     }
 
     /// The unit geometric normal of the face, `normalize((p₁ − p₀) × (p₂ − p₀))`, turned
@@ -184,6 +188,13 @@ impl Triangle {
 fn degenerate_face_normal(sum: Vec3, normals: [Vec3; 3]) -> Vec3 {
     let [n0, n1, n2] = normals;
     unit_or(sum, unit_or(n0, unit_or(n1, unit_or(n2, Vec3::Z))))
+}
+
+/// `p₀/3 + p₁/3 + p₂/3`: the centroid where the sum of the corners overflowed (or the
+/// input is not finite).
+#[cold]
+fn centroid_scaled(a: Vec3, b: Vec3, c: Vec3) -> Vec3 {
+    a / 3.0 + b / 3.0 + c / 3.0
 }
 
 /// `(p₁ − p₀) × (p₂ − p₀)` with the edges scaled to `[−1, 1]` (the cold path of
