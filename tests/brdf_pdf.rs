@@ -210,6 +210,24 @@ impl Mix {
         z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
         ((z ^ (z >> 31)) >> 40) as f32 / (1u64 << 24) as f32
     }
+    /// 32 random bits.
+    fn bits(&mut self) -> u32 {
+        (self.next() * 16_777_216.0) as u32 ^ ((self.next() * 256.0) as u32) << 24
+    }
+    /// A unit direction from arbitrary f32 bit patterns (tiny, subnormal and huge
+    /// components, scaled to ±1 and normalised): the fuzzer's kind of input.
+    fn any_dir(&mut self) -> Vec3 {
+        loop {
+            let v = Vec3::new(f32::from_bits(self.bits()), f32::from_bits(self.bits()), f32::from_bits(self.bits()));
+            let m = v.abs().max_element();
+            if v.is_finite() && m > 0.0 {
+                let u = (v / m).normalize();
+                if u.is_finite() {
+                    return u;
+                }
+            }
+        }
+    }
     /// A unit direction with elevation `10^(−e)` above the xy plane, `e` up to 12, at
     /// azimuth `φ`: grazing configurations, and the subnormal-prone powers of tiny cosines.
     fn grazing(&mut self, phi: f32) -> Vec3 {
@@ -280,6 +298,15 @@ fn subnormal_powers_keep_a_positive_pdf() {
     let m = b32::Brdf::new(Rgb::splat(0.5), Rgb::splat(0.5), 2.0, b32::SpecularLobe::ModifiedPhong).unwrap();
     assert!(m.eval(Vec3::Z, l, Vec3::Z).max_channel() > 0.0);
     assert!(m.pdf(Vec3::Z, l, Vec3::Z) > 0.0);
+    // Opposite grazing L and V with ‖L + V‖ ≈ 2e-39: V·H ≈ 1e-39 and N·H ≈ 0.1, so at
+    // n = 10⁶ the power is 0; (n+1)/(2π)/(4 V·H) = ∞ times it was NaN (a reordering of
+    // this fix, caught by a sweep over arbitrary bits). The density is 0, and the
+    // material's mixture still > 0 where its diffuse f_r is.
+    let (l, v) = (Vec3::new(-1.0, 1e-39, 1e-40), Vec3::new(1.0, 1e-39, 1e-40));
+    assert_eq!(b32::blinn_phong_pdf(Vec3::Z, l, v, 1e6), 0.0);
+    let m = b32::Brdf::new(Rgb::splat(0.3), Rgb::splat(0.6), 1e6, b32::SpecularLobe::default()).unwrap();
+    assert!(m.eval(Vec3::Z, l, v).max_channel() > 0.0);
+    assert!(m.pdf(Vec3::Z, l, v) > 0.0, "{}", m.pdf(Vec3::Z, l, v));
 }
 
 #[test]
@@ -326,4 +353,45 @@ fn naive_power_cosine_inversion_takes_as_few_values_as_documented() {
     let (a, b) = (distinct(1e4), distinct(1e6));
     assert!((16_950..=17_300).contains(&a), "m = 1e4: {a} distinct values");
     assert!((245..=255).contains(&b), "m = 1e6: {b} distinct values");
+}
+
+#[test]
+fn pdf_is_positive_wherever_the_brdf_is_over_arbitrary_bits() {
+    // Directions from arbitrary bit patterns, flipped above the surface: the sweep that
+    // found the NaN of ∞·0 in an intermediate version of the Blinn-Phong pdf (62 in 3 M).
+    let mut r = Mix(0x6269_7473);
+    let materials = [
+        b32::Brdf::new(Rgb::splat(0.3), Rgb::splat(0.6), 1.0, b32::SpecularLobe::default()).unwrap(),
+        b32::Brdf::new(Rgb::splat(0.3), Rgb::splat(0.6), 1.0, b32::SpecularLobe::ModifiedPhong).unwrap(),
+    ];
+    let mut bad = Vec::new();
+    for i in 0..200_000 {
+        let (nn, l, v) = (r.any_dir(), r.any_dir(), r.any_dir());
+        let v = if nn.dot(v) < 0.0 { -v } else { v };
+        let l = if nn.dot(l) < 0.0 { -l } else { l };
+        let n = [0.0_f32, 0.5, 2.0, 5.0, 20.0, 1e3, 1e6][i % 7];
+        let fb = b32::blinn_phong(nn, l, v, n, BlinnPhongNorm::Exact);
+        let fp = b32::modified_phong(nn, l, v, n);
+        let checks = [
+            ("cosine", b32::lambert(nn, l, v), b32::cosine_pdf(nn, l)),
+            ("modified Phong", fp, b32::modified_phong_pdf(nn, l, v, n)),
+            ("Blinn-Phong", fb, b32::blinn_phong_pdf(nn, l, v, n)),
+        ];
+        for (name, f, p) in checks {
+            if f > 0.0 && (p <= 0.0 || p.is_nan()) && bad.len() < 20 {
+                bad.push(format!("{name}: n = {n}, N = {nn:?}, L = {l:?}, V = {v:?}: f_r = {f:e}, pdf = {p:e}"));
+            }
+        }
+        for m in &materials {
+            let m = b32::Brdf::new(m.diffuse(), m.specular(), n, m.lobe()).unwrap();
+            let (f, p) = (m.eval(nn, l, v).max_channel(), m.pdf(nn, l, v));
+            if f > 0.0 && (p <= 0.0 || p.is_nan()) && bad.len() < 20 {
+                bad.push(format!(
+                    "Brdf {:?}: n = {n}, N = {nn:?}, L = {l:?}, V = {v:?}: f_r = {f:e}, pdf = {p:e}",
+                    m.lobe()
+                ));
+            }
+        }
+    }
+    assert!(bad.is_empty(), "{}", bad.join("\n"));
 }

@@ -17,8 +17,14 @@ pub(super) const LEAST_POSITIVE: Real = Real::MIN_POSITIVE * Real::EPSILON;
 /// `Real` instead, so a pdf is > 0 wherever the BRDF it samples is.
 #[inline(always)]
 pub(super) fn positive_product(c: Real, x: Real) -> Real {
-    let p = c * x;
-    if p == 0.0 && x > 0.0 { LEAST_POSITIVE } else { p }
+    not_underflowed(c * x, x)
+}
+
+/// `d`, a density computed from a lobe value `x ≥ 0`, or the least positive `Real` where
+/// `d` underflowed to 0 although `x > 0`.
+#[inline(always)]
+pub(super) fn not_underflowed(d: Real, x: Real) -> Real {
+    if d == 0.0 && x > 0.0 { LEAST_POSITIVE } else { d }
 }
 
 /// `Some((N·L, N·V))` when both are > 0, else `None` (also for NaN).

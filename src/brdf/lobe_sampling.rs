@@ -3,7 +3,7 @@
 
 use super::super::direction::length_and_unit;
 use super::super::real::{Real, Vec3, consts};
-use super::hemisphere::{both_above, is_positive, positive_product};
+use super::hemisphere::{both_above, is_positive, not_underflowed, positive_product};
 use super::modified_phong::mirror_cosine;
 use super::power::lobe_pow;
 use super::sampling::{Sample, power_cosine_direction};
@@ -125,7 +125,10 @@ pub fn blinn_phong_pdf(n: Vec3, l: Vec3, v: Vec3, shininess: Real) -> Real {
     if !is_positive(v_dot_h) {
         return 0.0;
     }
-    positive_product(power_cosine_constant(m) / (4.0 * v_dot_h), lobe_pow(n.dot(h), m))
+    // (c·x^n)/(4 V·H) in this order: c/(4 V·H) first would be ∞ for a tiny V·H, and ∞·0 NaN
+    // where x^n underflows.
+    let power = lobe_pow(n.dot(h), m);
+    not_underflowed(power_cosine_constant(m) * power / (4.0 * v_dot_h), power)
 }
 
 /// A direction `L` for the Blinn-Phong lobe seen from `V`, from two uniforms in [0, 1).
