@@ -643,8 +643,13 @@ proptest! {
             let _ = scene.shade_with(&k, &m, p, n);
             let c = scene.shade_with(&k, &m, p, unit_n);
             prop_assert!(same_rgb(c, scene.shade_parts_with(&k, &m, p, unit_n).total()));
-            // The NaN contract is `shade`'s, whatever the kernel does with a NaN base.
-            if scene.shade(&m, p, n).is_nan() {
+            // The NaN contract is `shade`'s, whatever the kernel does with a NaN base (a
+            // NaN viewer makes every lobe base NaN). Other NaNs (∞ − ∞ of the sums) depend on
+            // the kernel's exponent and value, which may differ from `shade`'s powf.
+            let nan_viewer = match viewer {
+                Viewer::Infinite(d) | Viewer::Local(d) => d.is_nan(),
+            };
+            if nan_viewer && scene.shade(&m, p, n).is_nan() {
                 prop_assert!(scene.shade_with(&k, &m, p, n).is_nan(), "{}: shade is NaN, shade_with not", k.name());
             }
             if finite {
