@@ -83,7 +83,9 @@ compile_error!(
      (for no_std targets: `--no-default-features --features libm`)"
 );
 
+mod gpu_light;
 mod gpu_material;
+mod gpu_viewer;
 mod lobe;
 mod math;
 mod single;
@@ -93,8 +95,11 @@ pub mod f64;
 pub mod power;
 pub mod shading;
 pub mod srgb;
+pub mod wgsl;
 
+pub use gpu_light::GpuLight;
 pub use gpu_material::GpuMaterial;
+pub use gpu_viewer::GpuViewer;
 pub use single::*;
 
 /// The README's Rust examples, compiled and run as doctests so they stay true.
