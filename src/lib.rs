@@ -65,8 +65,9 @@
 //!   types they contain ([`Source`], [`Attenuation`], [`Spot`], [`Lobe`], [`Viewer`]), in
 //!   both precisions; deserialising runs the validating constructors, so a file cannot
 //!   hold a material or light they would refuse. Turns on `glam/serde`.
-//! - `bytemuck`: `Pod` and `Zeroable` for [`Rgb`] and [`GpuMaterial`] (the material laid
-//!   out for std140/std430 shader buffers). Turns on `glam/bytemuck`.
+//! - `bytemuck`: `Pod` and `Zeroable` for [`Rgb`], [`GpuMaterial`], [`GpuLight`] and
+//!   [`GpuViewer`] (the material, light and viewer laid out for std140/std430 shader
+//!   buffers; [`wgsl`] is the shader side). Turns on `glam/bytemuck`.
 //! - `mint`: glam's own [`mint`](https://docs.rs/mint) conversions, so `mint::Vector3`
 //!   values from other crates convert to the `Vec3` this API takes with `.into()`.
 //!
