@@ -289,7 +289,8 @@ impl Gen {
                 // L on the lit side, V = normalize(−L + ε·R), ε from 2^-40 to 2^-5 or 0.
                 c.l = self.near(n, 1.4);
                 let eps = if self.chance(0.2) { 0.0 } else { (2.0f32).powi(-self.rng.random_range(5..=40)) };
-                c.v = (-c.l + self.unit() * eps).normalize();
+                // ε = 0: V = −L exactly (not renormalised), the undefined half vector itself.
+                c.v = if eps == 0.0 { -c.l } else { (-c.l + self.unit() * eps).normalize() };
                 c.viewer = Viewer::Infinite(c.v);
                 let color = self.color(2.0);
                 (c.first, c.count) = self.push([Light::directional(c.l, color)]);
