@@ -30,9 +30,11 @@
 //! operations in the same order as the Rust code.
 //!
 //! What a GPU cannot promise, and so the shader does not either: WGSL lets an
-//! implementation assume there are no infinities or NaNs and flush subnormals to zero, so
+//! implementation assume there are no infinities or NaNs and flush subnormals to zero
+//! (WGSL specification, §15.7.2 "Differences from IEEE-754"), so
 //! the CPU's NaN propagation and its handling of overflowed inputs (points ~1e38 apart) are
-//! not mirrored; and WGSL's `pow`, `sqrt` and division are not correctly rounded. How
+//! not mirrored; and WGSL's `pow`, `sqrt` and division are not correctly rounded (§15.7.4
+//! "Floating Point Accuracy": `pow` is only as accurate as `exp2(y·log2(x))`). How
 //! close a real device comes is measured, per term and case, in `docs/gpu.md`.
 //!
 //! OpenGL 2.1's per-light ambient colour (§2.14.1 of the specification) is in `GpuLight`

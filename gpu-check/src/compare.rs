@@ -2,12 +2,14 @@
 //! the worst case per term and category.
 //!
 //! Every tolerance follows from WGSL's accuracy table (the WGSL specification, §15.7.4
-//! "Floating Point Accuracy"): `x + y`, `x − y`, `x * y` correctly rounded (a driver may
-//! still fuse `a*b + c`: Vulkan SPIR-V without `NoContraction`); `x / y` 2.5 ulp for
+//! "Floating Point Accuracy"): `x + y`, `x − y`, `x * y` correctly rounded (an
+//! implementation may still reassociate, and fuse where that is at least as accurate,
+//! §15.7.5); `x / y` 2.5 ulp for
 //! |y| in [2⁻¹²⁶, 2¹²⁶]; `inverseSqrt` 2 ulp; `sqrt` inherited from `1.0 / inverseSqrt(x)`
 //! (so ≤ 4.5 ulp); `normalize`, `length` inherited from `x / length(x)`, `sqrt(dot(x, x))`;
 //! `log2` 3 ulp outside [0.5, 2], absolute 2⁻²¹ inside; `exp2` 3 + 2|x| ulp; `pow(x, y)`
-//! inherited from `exp2(y * log2(x))`; and subnormals may be flushed to zero (§15.7.2).
+//! inherited from `exp2(y * log2(x))`; and subnormals may be flushed to zero (§15.7.2
+//! "Differences from IEEE-754").
 //! `U = 2⁻²⁴` is f32's unit roundoff; 1 ulp of a value in [1, 2) is 2U.
 
 use crate::cases::{Case, Category, Cpu};
