@@ -65,8 +65,9 @@
 //!   types they contain ([`Source`], [`Attenuation`], [`Spot`], [`Lobe`], [`Viewer`]), in
 //!   both precisions; deserialising runs the validating constructors, so a file cannot
 //!   hold a material or light they would refuse. Turns on `glam/serde`.
-//! - `bytemuck`: `Pod` and `Zeroable` for [`Rgb`] and [`GpuMaterial`] (the material laid
-//!   out for std140/std430 shader buffers). Turns on `glam/bytemuck`.
+//! - `bytemuck`: `Pod` and `Zeroable` for [`Rgb`], [`GpuMaterial`], [`GpuLight`] and
+//!   [`GpuViewer`] (the material, light and viewer laid out for std140/std430 shader
+//!   buffers; [`wgsl`] is the shader side). Turns on `glam/bytemuck`.
 //! - `mint`: glam's own [`mint`](https://docs.rs/mint) conversions, so `mint::Vector3`
 //!   values from other crates convert to the `Vec3` this API takes with `.into()`.
 //!
@@ -83,7 +84,9 @@ compile_error!(
      (for no_std targets: `--no-default-features --features libm`)"
 );
 
+mod gpu_light;
 mod gpu_material;
+mod gpu_viewer;
 mod lobe;
 mod math;
 mod single;
@@ -93,8 +96,11 @@ pub mod f64;
 pub mod power;
 pub mod shading;
 pub mod srgb;
+pub mod wgsl;
 
+pub use gpu_light::GpuLight;
 pub use gpu_material::GpuMaterial;
+pub use gpu_viewer::GpuViewer;
 pub use single::*;
 
 /// The README's Rust examples, compiled and run as doctests so they stay true.
