@@ -105,7 +105,9 @@ impl From<crate::Light> for Light {
     fn from(l: crate::Light) -> Light {
         Light {
             source: l.source.into(),
-            color: l.color.into(),
+            ambient: l.ambient.into(),
+            diffuse: l.diffuse.into(),
+            specular: l.specular.into(),
             attenuation: l.attenuation.into(),
             spot: l.spot.map(Spot::from),
         }

@@ -1,5 +1,6 @@
 //! Light sources: directional and point lights, distance attenuation and spot cones,
-//! with OpenGL's fixed-function semantics and one colour per light, as in the seed.
+//! with OpenGL's fixed-function semantics: one colour per light by default, or separate
+//! ambient, diffuse and specular colours (`GL_AMBIENT`, `GL_DIFFUSE`, `GL_SPECULAR`).
 
 use super::direction::{length_and_unit_between, unit_or_zero};
 use super::error::{LightError, ParameterError, finite_non_negative};
@@ -183,13 +184,21 @@ pub struct Incident {
     pub factor: Real,
 }
 
-/// A light source: where it is, its linear-RGB colour, and optionally attenuation and a
+/// A light source: where it is, its linear-RGB colours, and optionally attenuation and a
 /// spot cone.
 ///
-/// One colour per light, as in the seed document (OpenGL gives each light separate
-/// ambient, diffuse and specular colours; the scene's ambient light is
-/// [`Lighting`](super::Lighting)'s instead). The colour is HDR: any value ≥ 0 is
-/// meaningful and it is not validated (a NaN colour gives NaN shading).
+/// **Colours.** A light has three colours, as in OpenGL 2.1 (§2.14.1, `GL_AMBIENT`,
+/// `GL_DIFFUSE`, `GL_SPECULAR`): its ambient colour `Iaᵢ` (multiplies `ka`, not gated by
+/// `N·L`), its diffuse colour `Idᵢ` (multiplies `kd·max(N·L, 0)`) and its specular colour
+/// `Isᵢ` (multiplies `ks·lobe`); see [`Lighting::shade`](super::Lighting::shade).
+/// The constructors take **one colour** `c`, the simple form of the classic model:
+/// `Idᵢ = Isᵢ = c` and `Iaᵢ = 0` (black), which is OpenGL's light 0 default (diffuse =
+/// specular = white, ambient black). A one-colour light therefore adds nothing to the
+/// ambient term; the scene's ambient light is [`Lighting`](super::Lighting)'s `Ia`. Set
+/// the three apart with [`with_ambient`](Light::with_ambient),
+/// [`with_diffuse`](Light::with_diffuse) and [`with_specular`](Light::with_specular)
+/// (named, so they cannot be swapped). Colours are HDR: any value ≥ 0 is meaningful and
+/// they are not validated (a NaN colour gives NaN shading).
 ///
 /// Constructors normalise directions once, so shading never does. A zero direction (for
 /// a directional light or a spot) gives a light that contributes nothing.
@@ -202,8 +211,12 @@ pub struct Incident {
 ///     .with_attenuation(1.0, 0.0, 0.25)?
 ///     .with_spot(Vec3::NEG_Y, 0.5, 4.0)?;
 /// assert_eq!(sun.incident(Vec3::ZERO).to_light, Vec3::Z);
+/// assert_eq!((sun.ambient(), sun.diffuse(), sun.specular()), (Rgb::BLACK, Rgb::WHITE, Rgb::WHITE));
 /// // 4 units straight below the lamp: attenuation 1 / (1 + 0.25·16) = 0.2, on the axis.
 /// assert_eq!(lamp.incident(Vec3::ZERO).factor, 0.2);
+/// // OpenGL-style colours: a dim blue ambient, a warm diffuse, a white highlight.
+/// let gl = sun.with_ambient(Rgb::new(0.0, 0.0, 0.1)).with_diffuse(Rgb::new(1.0, 0.8, 0.6));
+/// assert_eq!((gl.ambient().b, gl.diffuse().g, gl.specular()), (0.1, 0.8, Rgb::WHITE));
 /// # Ok::<(), phong::LightError>(())
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -214,14 +227,20 @@ pub struct Incident {
 )]
 pub struct Light {
     pub(crate) source: Source,
-    pub(crate) color: Rgb,
+    /// `Iaᵢ`, OpenGL's `GL_AMBIENT` of the light (black for a one-colour light).
+    pub(crate) ambient: Rgb,
+    /// `Idᵢ`, OpenGL's `GL_DIFFUSE`.
+    pub(crate) diffuse: Rgb,
+    /// `Isᵢ`, OpenGL's `GL_SPECULAR`.
+    pub(crate) specular: Rgb,
     pub(crate) attenuation: Attenuation,
     pub(crate) spot: Option<Spot>,
 }
 
 impl Light {
     /// A light at infinity, in direction `to_light` (from the surface toward the light;
-    /// any length, normalised here), of linear colour `color`.
+    /// any length, normalised here), of linear colour `color` (diffuse and specular;
+    /// ambient black, see [`Light`]).
     ///
     /// A zero `to_light` gives a light that contributes nothing; a NaN one, or one with an
     /// infinite component (no single direction), gives NaN.
@@ -236,13 +255,16 @@ impl Light {
     pub fn directional(to_light: Vec3, color: Rgb) -> Light {
         Light {
             source: Source::Directional { to_light: unit_or_zero(to_light) },
-            color,
+            ambient: Rgb::BLACK,
+            diffuse: color,
+            specular: color,
             attenuation: Attenuation::NONE,
             spot: None,
         }
     }
 
-    /// A light at `position`, of linear colour `color`, unattenuated and uncut.
+    /// A light at `position`, of linear colour `color` (diffuse and specular; ambient
+    /// black, see [`Light`]), unattenuated and uncut.
     ///
     /// ```
     /// use phong::{Light, Rgb};
@@ -253,7 +275,14 @@ impl Light {
     /// ```
     #[must_use]
     pub fn point(position: Vec3, color: Rgb) -> Light {
-        Light { source: Source::Point { position }, color, attenuation: Attenuation::NONE, spot: None }
+        Light {
+            source: Source::Point { position },
+            ambient: Rgb::BLACK,
+            diffuse: color,
+            specular: color,
+            attenuation: Attenuation::NONE,
+            spot: None,
+        }
     }
 
     /// The same light with distance attenuation `1 / (kc + kl·d + kq·d²)`.
@@ -321,17 +350,60 @@ impl Light {
         Ok(Light { spot: Some(spot), ..self })
     }
 
-    /// The same light with another colour (e.g. to dim or tint it); everything else,
-    /// including the stored normalised directions, is kept bit for bit.
+    /// The same light with another colour (e.g. to dim or tint it): diffuse and specular
+    /// both become `color`; the ambient colour and everything else, including the stored
+    /// normalised directions, are kept bit for bit.
     ///
     /// ```
     /// use phong::{Light, Rgb};
     /// let l = Light::directional(glam::Vec3::Z, Rgb::WHITE).with_color(Rgb::splat(0.5));
-    /// assert_eq!(l.color(), Rgb::splat(0.5));
+    /// assert_eq!((l.diffuse(), l.specular(), l.ambient()), (Rgb::splat(0.5), Rgb::splat(0.5), Rgb::BLACK));
     /// ```
     #[must_use]
     pub fn with_color(self, color: Rgb) -> Light {
-        Light { color, ..self }
+        Light { diffuse: color, specular: color, ..self }
+    }
+
+    /// The same light with ambient colour `Iaᵢ` (OpenGL's `GL_AMBIENT` of a light, default
+    /// black): `att·spot·Iaᵢ ⊙ ka` is added wherever the light reaches the point, on the
+    /// lit and the unlit side alike (it is not gated by `N·L`).
+    ///
+    /// ```
+    /// use phong::{Light, Lighting, Material, Rgb, Viewer};
+    /// use glam::Vec3;
+    /// let l = [Light::directional(Vec3::Z, Rgb::WHITE).with_ambient(Rgb::splat(0.5))];
+    /// let scene = Lighting::new(Rgb::BLACK, &l, Viewer::OPENGL_DEFAULT);
+    /// // Facing away from the light: no diffuse, but the light's ambient 0.5·0.2 remains.
+    /// let c = scene.shade(&Material::OPENGL_DEFAULT, Vec3::ZERO, Vec3::NEG_Z);
+    /// assert!((c.r - 0.1).abs() < 1e-7);
+    /// ```
+    #[must_use]
+    pub fn with_ambient(self, ambient: Rgb) -> Light {
+        Light { ambient, ..self }
+    }
+
+    /// The same light with diffuse colour `Idᵢ` (OpenGL's `GL_DIFFUSE`), the rest kept.
+    ///
+    /// ```
+    /// use phong::{Light, Rgb};
+    /// let l = Light::directional(glam::Vec3::Z, Rgb::WHITE).with_diffuse(Rgb::new(1.0, 0.0, 0.0));
+    /// assert_eq!((l.diffuse(), l.specular()), (Rgb::new(1.0, 0.0, 0.0), Rgb::WHITE));
+    /// ```
+    #[must_use]
+    pub fn with_diffuse(self, diffuse: Rgb) -> Light {
+        Light { diffuse, ..self }
+    }
+
+    /// The same light with specular colour `Isᵢ` (OpenGL's `GL_SPECULAR`), the rest kept.
+    ///
+    /// ```
+    /// use phong::{Light, Rgb};
+    /// let l = Light::directional(glam::Vec3::Z, Rgb::WHITE).with_specular(Rgb::BLACK);
+    /// assert_eq!((l.diffuse(), l.specular()), (Rgb::WHITE, Rgb::BLACK));
+    /// ```
+    #[must_use]
+    pub fn with_specular(self, specular: Rgb) -> Light {
+        Light { specular, ..self }
     }
 
     /// Where the light is.
@@ -346,7 +418,8 @@ impl Light {
         self.source
     }
 
-    /// The light's linear-RGB colour `Iᵢ`.
+    /// The light's colour: its diffuse colour `Idᵢ` (for a one-colour light, the colour
+    /// it was built with, which is also its specular colour).
     ///
     /// ```
     /// let l = phong::Light::directional(glam::Vec3::Z, phong::Rgb::splat(2.0));
@@ -354,7 +427,41 @@ impl Light {
     /// ```
     #[must_use]
     pub fn color(&self) -> Rgb {
-        self.color
+        self.diffuse
+    }
+
+    /// The ambient colour `Iaᵢ` (`GL_AMBIENT`; black unless set with
+    /// [`with_ambient`](Light::with_ambient)).
+    ///
+    /// ```
+    /// let l = phong::Light::directional(glam::Vec3::Z, phong::Rgb::WHITE);
+    /// assert_eq!(l.ambient(), phong::Rgb::BLACK);
+    /// ```
+    #[must_use]
+    pub fn ambient(&self) -> Rgb {
+        self.ambient
+    }
+
+    /// The diffuse colour `Idᵢ` (`GL_DIFFUSE`).
+    ///
+    /// ```
+    /// let l = phong::Light::directional(glam::Vec3::Z, phong::Rgb::splat(0.5));
+    /// assert_eq!(l.diffuse(), phong::Rgb::splat(0.5));
+    /// ```
+    #[must_use]
+    pub fn diffuse(&self) -> Rgb {
+        self.diffuse
+    }
+
+    /// The specular colour `Isᵢ` (`GL_SPECULAR`).
+    ///
+    /// ```
+    /// let l = phong::Light::directional(glam::Vec3::Z, phong::Rgb::splat(0.5));
+    /// assert_eq!(l.specular(), phong::Rgb::splat(0.5));
+    /// ```
+    #[must_use]
+    pub fn specular(&self) -> Rgb {
+        self.specular
     }
 
     /// The distance attenuation ([`Attenuation::NONE`] unless set).

@@ -39,8 +39,8 @@ impl ShadeParts {
     }
 }
 
-/// A lit scene as the shading formula sees it: the ambient light `Ia`, a slice of lights
-/// and the viewer.
+/// A lit scene as the shading formula sees it: the ambient light `Ia`, a slice of lights,
+/// the viewer, and whether back faces are lit (two-sided lighting).
 ///
 /// Borrows the lights, so it needs no allocator (`no_std`); build it once per frame (or
 /// per object) and call [`shade`](Lighting::shade) per point.
@@ -60,21 +60,77 @@ pub struct Lighting<'a> {
     ambient: Rgb,
     lights: &'a [Light],
     viewer: Viewer,
+    two_sided: bool,
+    back: Option<&'a Material>,
+    /// Some light has a non-black ambient colour (NaN counts): only then does the loop
+    /// sum `att·spot·Iaᵢ`. Computed once in [`Lighting::new`].
+    light_ambient: bool,
 }
 
 impl<'a> Lighting<'a> {
     /// The scene: ambient light colour `ambient` (`Ia`, linear RGB ≥ 0), the `lights`,
-    /// and the `viewer` (an `Infinite` direction is normalised here, once).
+    /// and the `viewer` (an `Infinite` direction is normalised here, once). One-sided
+    /// (OpenGL's default, `GL_LIGHT_MODEL_TWO_SIDE = false`); see
+    /// [`with_two_sided`](Lighting::with_two_sided).
     ///
     /// ```
     /// use phong::{Lighting, Rgb, Viewer};
     /// let scene = Lighting::new(Rgb::splat(0.1), &[], Viewer::Infinite(glam::Vec3::new(0.0, 0.0, 3.0)));
     /// assert_eq!(scene.viewer(), Viewer::Infinite(glam::Vec3::Z));
-    /// assert!(scene.lights().is_empty());
+    /// assert!(scene.lights().is_empty() && !scene.two_sided());
     /// ```
     #[must_use]
     pub fn new(ambient: Rgb, lights: &'a [Light], viewer: Viewer) -> Lighting<'a> {
-        Lighting { ambient, lights, viewer: viewer.normalized() }
+        let light_ambient = lights.iter().any(|l| l.ambient != Rgb::BLACK);
+        Lighting { ambient, lights, viewer: viewer.normalized(), two_sided: false, back: None, light_ambient }
+    }
+
+    /// The same scene with two-sided lighting on or off (OpenGL's
+    /// `GL_LIGHT_MODEL_TWO_SIDE`).
+    ///
+    /// Two-sided: where the normal faces away from the viewer (`N·V < 0`, with `V` the
+    /// direction toward the viewer at the shaded point), the point is lit as the back
+    /// face: with the normal flipped (`−N`) and the [back material](Lighting::with_back_material)
+    /// if one is set (else the same material). Decided per shaded point, see
+    /// [`shade`](Lighting::shade). One-sided (the default): the normal is used as given,
+    /// and a back face sees only the ambient and emission terms. Turning it off keeps a
+    /// back material set, unused.
+    ///
+    /// ```
+    /// use phong::{Light, Lighting, Material, Rgb, Viewer};
+    /// use glam::Vec3;
+    /// // Light and eye behind a surface whose normal is +z.
+    /// let lights = [Light::directional(Vec3::NEG_Z, Rgb::WHITE)];
+    /// let one = Lighting::new(Rgb::BLACK, &lights, Viewer::Infinite(Vec3::NEG_Z));
+    /// let m = Material::OPENGL_DEFAULT;
+    /// assert_eq!(one.shade(&m, Vec3::ZERO, Vec3::Z), Rgb::BLACK);
+    /// let two = one.with_two_sided(true);
+    /// assert_eq!(two.shade(&m, Vec3::ZERO, Vec3::Z), Rgb::splat(0.8)); // lit with N = −z
+    /// ```
+    #[must_use]
+    pub fn with_two_sided(self, two_sided: bool) -> Lighting<'a> {
+        Lighting { two_sided, ..self }
+    }
+
+    /// The same scene, two-sided, with `back` as the material of back faces (OpenGL's
+    /// `GL_BACK` material): where the normal faces away from the viewer, `back` is used
+    /// with the normal flipped, in place of the material passed to
+    /// [`shade`](Lighting::shade).
+    ///
+    /// ```
+    /// use phong::{Light, Lighting, Material, Rgb, Viewer};
+    /// use glam::Vec3;
+    /// let lights = [Light::directional(Vec3::NEG_Z, Rgb::WHITE)];
+    /// let inside = Material::new(Rgb::BLACK, Rgb::new(0.0, 0.5, 0.0), Rgb::BLACK, 0.0)?;
+    /// let scene = Lighting::new(Rgb::BLACK, &lights, Viewer::Infinite(Vec3::NEG_Z)).with_back_material(&inside);
+    /// assert!(scene.two_sided());
+    /// // Seen from behind: the back material, lit with N = −z.
+    /// assert_eq!(scene.shade(&Material::OPENGL_DEFAULT, Vec3::ZERO, Vec3::Z), Rgb::new(0.0, 0.5, 0.0));
+    /// # Ok::<(), phong::MaterialError>(())
+    /// ```
+    #[must_use]
+    pub fn with_back_material(self, back: &'a Material) -> Lighting<'a> {
+        Lighting { two_sided: true, back: Some(back), ..self }
     }
 
     /// The ambient light colour `Ia`.
@@ -111,15 +167,77 @@ impl<'a> Lighting<'a> {
         self.viewer
     }
 
-    /// The colour of a surface point: the seed's illumination equation, summed over the
-    /// lights, in linear RGB.
+    /// Whether back faces are lit (two-sided lighting, `GL_LIGHT_MODEL_TWO_SIDE`).
     ///
-    /// `I = ke + Ia ⊙ ka + Σᵢ fᵢ·Iᵢ ⊙ (kd·(N·Lᵢ) + ks·lobe(N, Lᵢ, V))`
+    /// ```
+    /// let s = phong::Lighting::new(phong::Rgb::BLACK, &[], phong::Viewer::OPENGL_DEFAULT);
+    /// assert!(!s.two_sided() && s.with_two_sided(true).two_sided());
+    /// ```
+    #[must_use]
+    pub fn two_sided(&self) -> bool {
+        self.two_sided
+    }
+
+    /// The back-face material, if one was set with
+    /// [`with_back_material`](Lighting::with_back_material) (used only when two-sided).
     ///
-    /// where `fᵢ` is light `i`'s attenuation × spot factor ([`Light::incident`]), the lobe
-    /// is the material's ([`phong`](super::reflection::phong) or
-    /// [`blinn_phong`](super::reflection::blinn_phong)), and a light counts only where
-    /// `N·Lᵢ > 0`.
+    /// ```
+    /// let m = phong::Material::OPENGL_DEFAULT;
+    /// let s = phong::Lighting::new(phong::Rgb::BLACK, &[], phong::Viewer::OPENGL_DEFAULT);
+    /// assert!(s.back_material().is_none());
+    /// assert_eq!(s.with_back_material(&m).back_material(), Some(&m));
+    /// ```
+    #[must_use]
+    pub fn back_material(&self) -> Option<&'a Material> {
+        self.back
+    }
+
+    /// The material and normal a point is lit with: `(material, normal)` unless the
+    /// scene is two-sided and the normal faces away from the viewer there, then
+    /// `(back material or material, −normal)`.
+    ///
+    /// "Faces away" is `N·V < 0` with `V` the unit direction toward the viewer at
+    /// `position` ([`Viewer::to_viewer`]); where `V` is undefined (`N·V = 0`) or NaN the
+    /// front is used. This is the decision [`shade`](Lighting::shade) makes at each
+    /// point, exposed for renderers (and the batch path) that need it.
+    ///
+    /// ```
+    /// use phong::{Lighting, Material, Rgb, Viewer};
+    /// use glam::Vec3;
+    /// let front = Material::OPENGL_DEFAULT;
+    /// let scene = Lighting::new(Rgb::BLACK, &[], Viewer::OPENGL_DEFAULT).with_two_sided(true);
+    /// assert_eq!(scene.facing(&front, Vec3::ZERO, Vec3::Z).1, Vec3::Z);
+    /// assert_eq!(scene.facing(&front, Vec3::ZERO, Vec3::NEG_Z).1, Vec3::Z); // flipped
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn facing<'m>(&self, material: &'m Material, position: Vec3, normal: Vec3) -> (&'m Material, Vec3)
+    where
+        'a: 'm,
+    {
+        if self.two_sided && normal.dot(self.viewer.direction_if_normalized(position)) < 0.0 {
+            (self.back.unwrap_or(material), -normal)
+        } else {
+            (material, normal)
+        }
+    }
+
+    /// The colour of a surface point: the illumination equation of OpenGL 2.1 (§2.14.1),
+    /// summed over the lights, in linear RGB.
+    ///
+    /// `I = ke + Ia ⊙ ka + Σᵢ fᵢ·(Iaᵢ ⊙ ka + max(N·Lᵢ, 0)·Idᵢ ⊙ kd + gᵢ·Isᵢ ⊙ ks·lobe(N, Lᵢ, V))`
+    ///
+    /// where `fᵢ` is light `i`'s attenuation × spot factor ([`Light::incident`]), `Iaᵢ`,
+    /// `Idᵢ`, `Isᵢ` are its ambient, diffuse and specular colours (a one-colour light has
+    /// `Iaᵢ = 0`, `Idᵢ = Isᵢ`: the classic `Σ fᵢ·Iᵢ ⊙ (kd·(N·Lᵢ) + ks·lobe)`), the lobe is
+    /// the material's ([`phong`](super::reflection::phong) or
+    /// [`blinn_phong`](super::reflection::blinn_phong)), and `gᵢ = 1` where `N·Lᵢ > 0`, else
+    /// 0 (no highlight from behind). A light whose direction is undefined at the point
+    /// (at a point light's position, or a zero direction) contributes nothing.
+    ///
+    /// Two-sided scenes ([`with_two_sided`](Lighting::with_two_sided)) first choose the
+    /// side per point ([`facing`](Lighting::facing)): where `N·V < 0`, `N` becomes `−N`
+    /// and the material the back material.
     ///
     /// - `position`: the point, in the same space as the lights and viewer;
     /// - `normal`: the **unit** surface normal there, pointing out of the surface.
@@ -164,49 +282,76 @@ impl<'a> Lighting<'a> {
     /// ```
     #[must_use]
     pub fn shade_parts(&self, material: &Material, position: Vec3, normal: Vec3) -> ShadeParts {
+        self.sum_lights(material, position, normal, |m, n, l, v, n_dot_l| match m.lobe {
+            Lobe::BlinnPhong => blinn_phong_lit(n, l, v, m.shininess),
+            Lobe::Phong => phong_lit(n, l, v, n_dot_l, m.shininess),
+        })
+    }
+
+    /// The sum over lights of [`shade_parts`](Lighting::shade_parts), with the specular
+    /// lobe given by `lobe(material, N, L, V, N·L)` (called only where `N·L > 0`, the
+    /// factor is non-zero, `ks ≠ 0` and `V` is defined). `shade_parts` passes the
+    /// material's lobe; [`shade_parts_with`](Lighting::shade_parts_with) a power kernel.
+    /// The material and normal passed on are the side's (two-sided lighting).
+    #[inline(always)]
+    pub(crate) fn sum_lights<F>(&self, material: &Material, position: Vec3, normal: Vec3, lobe: F) -> ShadeParts
+    where
+        F: Fn(&Material, Vec3, Vec3, Vec3, Real) -> Real,
+    {
         let v = self.viewer.direction_if_normalized(position);
+        let (material, normal) = if self.two_sided && normal.dot(v) < 0.0 {
+            (self.back.unwrap_or(material), -normal)
+        } else {
+            (material, normal)
+        };
         // `v != 0` is also true for a NaN `v`, so NaN still reaches the result.
         let specular_on = material.specular != Rgb::BLACK && v != Vec3::ZERO;
+        let mut light_ambient = Rgb::BLACK;
         let mut diffuse = Rgb::BLACK;
         let mut specular = Rgb::BLACK;
         for light in self.lights {
             let incident = light.incident(position);
             let l = incident.to_light;
+            let f = incident.factor;
+            if self.light_ambient && f != 0.0 && l != Vec3::ZERO {
+                // Not gated by N·L (OpenGL: the light's ambient term has no N·L factor).
+                light_ambient += light.ambient.mul_limit(Rgb::splat(f));
+            }
             let n_dot_l = normal.dot(l);
             // The gate: no light from behind. A NaN N·L is let through, to show in the
             // result.
-            if n_dot_l <= 0.0 || incident.factor == 0.0 {
+            if n_dot_l <= 0.0 || f == 0.0 {
                 continue;
             }
-            // ∞·0 → 0 (not NaN) here and below: a light colour times a huge factor (an
-            // inverse-square light very close) can overflow where a factor is exactly 0.
-            // Only an infinite factor can meet a zero channel; the common finite case is a
-            // plain product.
-            let e = if incident.factor < Real::INFINITY {
-                light.color * incident.factor
+            let lobe = if specular_on { lobe(material, normal, l, v, n_dot_l) } else { 0.0 };
+            if f < Real::INFINITY {
+                // The common case: f finite, N·L in (0, 1] and the lobe in [0, 1], so
+                // f·(N·L) and f·lobe are finite and the colour products plain.
+                diffuse += light.diffuse * (f * n_dot_l.clamp(0.0, 1.0));
+                specular += light.specular * (f * lobe);
             } else {
-                light.color.mul_limit(Rgb::splat(incident.factor))
-            };
-            // N·L > 0 (or NaN) here, so this product cannot be ∞·0.
-            diffuse += e * n_dot_l.clamp(0.0, 1.0);
-            if specular_on {
-                let lobe = match material.lobe {
-                    Lobe::BlinnPhong => blinn_phong_lit(normal, l, v, material.shininess),
-                    Lobe::Phong => phong_lit(normal, l, v, n_dot_l, material.shininess),
-                };
-                // A zero lobe adds exactly nothing (and skipping it avoids ∞·0); NaN is
-                // added, to show in the result.
-                if lobe != 0.0 {
-                    specular += e * lobe;
-                }
+                let (d, s) = infinite_factor(light, f, n_dot_l, lobe);
+                diffuse += d;
+                specular += s;
             }
         }
         ShadeParts {
-            ambient: material.emission + self.ambient * material.ambient,
+            ambient: material.emission + (self.ambient * material.ambient + light_ambient.mul_limit(material.ambient)),
             diffuse: diffuse.mul_limit(material.diffuse),
             specular: specular.mul_limit(material.specular),
         }
     }
+}
+
+/// A light's diffuse and specular contributions when its factor is `+∞` or NaN (an
+/// inverse-square light very close, or a NaN position): ∞·0 → 0, so a zero colour
+/// channel or a zero lobe adds nothing instead of NaN; NaN is kept.
+#[cold]
+fn infinite_factor(light: &Light, f: Real, n_dot_l: Real, lobe: Real) -> (Rgb, Rgb) {
+    let diffuse = light.diffuse.mul_limit(Rgb::splat(f * n_dot_l.clamp(0.0, 1.0)));
+    // A zero lobe adds exactly nothing (and skipping it avoids ∞·0); NaN is added.
+    let specular = if lobe != 0.0 { light.specular.mul_limit(Rgb::splat(f)) * lobe } else { Rgb::BLACK };
+    (diffuse, specular)
 }
 
 // Hand-worked cases, including the seed's examples and OpenGL's default state.
@@ -284,5 +429,87 @@ mod tests {
         let s = Lighting::new(Rgb::BLACK, &lights, Viewer::Local(Vec3::ZERO));
         let m = Material::new(Rgb::BLACK, Rgb::BLACK, Rgb::WHITE, 0.0).unwrap();
         assert_eq!(s.shade(&m, Vec3::ZERO, Vec3::Z), Rgb::BLACK);
+    }
+
+    #[test]
+    fn per_light_colours_follow_opengl_2_1() {
+        // One point light at (0, 0, 2) with kc = 0, kl = 0.25: att = 1/(0.25·2) = 2 at the
+        // origin; eye at +z, so H = N and the lobe is 1.
+        // Ia_i = (0.1, 0, 0), Id_i = (0, 0.5, 0), Is_i = (0, 0, 0.25);
+        // ka = 0.5, kd = 0.8, ks = 0.4, scene Ia = 0.
+        // r = 2·0.1·0.5 = 0.1; g = 2·1·0.5·0.8 = 0.8; b = 2·0.25·0.4·1 = 0.2.
+        let lights = [Light::point(Vec3::new(0.0, 0.0, 2.0), Rgb::WHITE)
+            .with_attenuation(0.0, 0.25, 0.0)
+            .unwrap()
+            .with_ambient(Rgb::new(0.1, 0.0, 0.0))
+            .with_diffuse(Rgb::new(0.0, 0.5, 0.0))
+            .with_specular(Rgb::new(0.0, 0.0, 0.25))];
+        let s = Lighting::new(Rgb::BLACK, &lights, Viewer::OPENGL_DEFAULT);
+        let m = Material::new(Rgb::splat(0.5), Rgb::splat(0.8), Rgb::splat(0.4), 30.0).unwrap();
+        let p = s.shade_parts(&m, Vec3::ZERO, Vec3::Z);
+        assert!(close(p.ambient, Rgb::new(0.1, 0.0, 0.0), 1e-7), "{p:?}");
+        assert!(close(p.diffuse, Rgb::new(0.0, 0.8, 0.0), 1e-6), "{p:?}");
+        assert!(close(p.specular, Rgb::new(0.0, 0.0, 0.2), 1e-6), "{p:?}");
+        // Facing away from the light: the light's ambient stays (no N·L gate), the rest goes.
+        let back = s.shade_parts(&m, Vec3::ZERO, Vec3::NEG_Z);
+        assert!(close(back.ambient, Rgb::new(0.1, 0.0, 0.0), 1e-7), "{back:?}");
+        assert_eq!((back.diffuse, back.specular), (Rgb::BLACK, Rgb::BLACK));
+        // Outside a spot cone the factor is 0: nothing, not even ambient.
+        let cut = [lights[0].with_spot(Vec3::Z, 0.1, 0.0).unwrap()];
+        let dark = Lighting::new(Rgb::BLACK, &cut, Viewer::OPENGL_DEFAULT).shade(&m, Vec3::ZERO, Vec3::Z);
+        assert_eq!(dark, Rgb::BLACK);
+        // At the light itself (no direction): nothing either.
+        let at = s.shade(&m, Vec3::new(0.0, 0.0, 2.0), Vec3::Z);
+        assert_eq!(at, Rgb::BLACK);
+    }
+
+    #[test]
+    fn one_colour_light_is_the_classic_form() {
+        // A one-colour light has ambient black and equal diffuse and specular: the same
+        // result as with_ambient(BLACK) and with_diffuse/with_specular of that colour.
+        let c = Rgb::new(0.9, 0.6, 0.3);
+        let one = [Light::directional(Vec3::new(1.0, 2.0, 3.0), c)];
+        let three = [Light::directional(Vec3::new(1.0, 2.0, 3.0), Rgb::WHITE)
+            .with_ambient(Rgb::BLACK)
+            .with_diffuse(c)
+            .with_specular(c)];
+        let m = Material::new(Rgb::splat(0.2), Rgb::splat(0.6), Rgb::splat(0.3), 12.0).unwrap();
+        let n = Vec3::new(0.2, 0.1, 0.9).normalize();
+        let a = Lighting::new(Rgb::splat(0.1), &one, Viewer::OPENGL_DEFAULT).shade(&m, Vec3::ZERO, n);
+        let b = Lighting::new(Rgb::splat(0.1), &three, Viewer::OPENGL_DEFAULT).shade(&m, Vec3::ZERO, n);
+        assert_eq!(a, b);
+    }
+
+    #[test]
+    fn two_sided_flips_the_normal_where_it_faces_away_from_the_viewer() {
+        // Light and eye on −z, normal +z: one-sided sees the back face unlit.
+        let lights = [Light::directional(Vec3::new(0.0, 0.6, -0.8), Rgb::WHITE)];
+        let one = Lighting::new(Rgb::splat(0.25), &lights, Viewer::Infinite(Vec3::NEG_Z));
+        let m = Material::new(Rgb::splat(0.4), Rgb::splat(0.5), Rgb::BLACK, 1.0).unwrap();
+        // One-sided: ambient only, 0.25·0.4 = 0.1.
+        assert!(close(one.shade(&m, Vec3::ZERO, Vec3::Z), Rgb::splat(0.1), 1e-7));
+        // Two-sided: lit with N = −z, N·L = 0.8: 0.1 + 0.5·0.8 = 0.5.
+        let two = one.with_two_sided(true);
+        assert!(close(two.shade(&m, Vec3::ZERO, Vec3::Z), Rgb::splat(0.5), 1e-6));
+        // Exactly the front-face result for the flipped normal.
+        assert_eq!(two.shade(&m, Vec3::ZERO, Vec3::Z), one.shade(&m, Vec3::ZERO, Vec3::NEG_Z));
+        // Front faces are unchanged.
+        assert_eq!(two.shade(&m, Vec3::ZERO, Vec3::NEG_Z), one.shade(&m, Vec3::ZERO, Vec3::NEG_Z));
+        // A back material (its emission shows it is used): 0.5 red emission + 0.25·0 + 0.
+        let inside = Material::new(Rgb::BLACK, Rgb::BLACK, Rgb::BLACK, 0.0)
+            .unwrap()
+            .with_emission(Rgb::new(0.5, 0.0, 0.0))
+            .unwrap();
+        let with_back = one.with_back_material(&inside);
+        assert_eq!(with_back.shade(&m, Vec3::ZERO, Vec3::Z), Rgb::new(0.5, 0.0, 0.0));
+        assert_eq!(with_back.shade(&m, Vec3::ZERO, Vec3::NEG_Z), one.shade(&m, Vec3::ZERO, Vec3::NEG_Z));
+        // Decided per point from a local eye: the same normal is front at one point and
+        // back at another. Eye at (0, 0, 1), normal +x: at (−1, 0, 0) the eye is on the
+        // +x side (front), at (1, 0, 0) on the −x side (back).
+        let local = Lighting::new(Rgb::BLACK, &[], Viewer::Local(Vec3::Z)).with_two_sided(true);
+        assert_eq!(local.facing(&m, Vec3::new(-1.0, 0.0, 0.0), Vec3::X).1, Vec3::X);
+        assert_eq!(local.facing(&m, Vec3::new(1.0, 0.0, 0.0), Vec3::X).1, Vec3::NEG_X);
+        // At the eye, V is undefined: the front is used.
+        assert_eq!(local.facing(&m, Vec3::Z, Vec3::X).1, Vec3::X);
     }
 }

@@ -95,11 +95,24 @@ impl TryFrom<SpotForm> for Spot {
 
 /// The serialised form of a [`Light`]. `attenuation` (default none) and `spot` (default
 /// none) may be left out.
+///
+/// Colours: a one-colour light (ambient black, diffuse = specular) is written as
+/// `color`; any other as `ambient`, `diffuse` and `specular`. On reading, `diffuse` and
+/// `specular` default to `color`, and `ambient` to black, so `{"color": c}` is the
+/// one-colour light and `{"color": c, "ambient": a}` adds an ambient colour; a light
+/// without `color` needs both `diffuse` and `specular` (error field `"color"`).
 #[derive(Serialize, Deserialize)]
 #[serde(rename = "Light", deny_unknown_fields)]
 pub(crate) struct LightForm {
     source: Source,
-    color: Rgb,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    color: Option<Rgb>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    ambient: Option<Rgb>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    diffuse: Option<Rgb>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    specular: Option<Rgb>,
     #[serde(default)]
     attenuation: Attenuation,
     #[serde(default)]
@@ -108,7 +121,13 @@ pub(crate) struct LightForm {
 
 impl From<Light> for LightForm {
     fn from(l: Light) -> LightForm {
-        LightForm { source: l.source, color: l.color, attenuation: l.attenuation, spot: l.spot }
+        let one_colour = l.ambient == Rgb::BLACK && l.diffuse == l.specular;
+        let (color, ambient, diffuse, specular) = if one_colour {
+            (Some(l.diffuse), None, None, None)
+        } else {
+            (None, Some(l.ambient), Some(l.diffuse), Some(l.specular))
+        };
+        LightForm { source: l.source, color, ambient, diffuse, specular, attenuation: l.attenuation, spot: l.spot }
     }
 }
 
@@ -117,13 +136,21 @@ impl TryFrom<LightForm> for Light {
     /// [`Light::directional`] or [`Light::point`], then the checks of
     /// [`Light::with_attenuation`]; the spot was checked when it was read.
     fn try_from(f: LightForm) -> Result<Light, ParameterError> {
+        let (Some(diffuse), Some(specular)) = (f.diffuse.or(f.color), f.specular.or(f.color)) else {
+            return Err(ParameterError {
+                field: "color",
+                value: Real::NAN,
+                expected: "a light needs `color`, or both `diffuse` and `specular`",
+            });
+        };
         let light = match f.source {
             Source::Directional { to_light } => Light {
                 source: Source::Directional { to_light: unit_as_stored(to_light) },
-                ..Light::directional(Vec3::ZERO, f.color)
+                ..Light::directional(Vec3::ZERO, diffuse)
             },
-            Source::Point { position } => Light::point(position, f.color),
+            Source::Point { position } => Light::point(position, diffuse),
         };
+        let light = light.with_specular(specular).with_ambient(f.ambient.unwrap_or(Rgb::BLACK));
         let a = f.attenuation;
         Ok(Light { spot: f.spot, ..light.with_attenuation(a.constant, a.linear, a.quadratic)? })
     }

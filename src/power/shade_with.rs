@@ -84,32 +84,14 @@ impl Lighting<'_> {
         position: Vec3,
         normal: Vec3,
     ) -> ShadeParts {
-        let v = self.viewer().direction_if_normalized(position);
-        let specular_on = material.specular() != Rgb::BLACK && v != Vec3::ZERO;
-        let mut diffuse = Rgb::BLACK;
-        let mut specular = Rgb::BLACK;
-        for light in self.lights() {
-            let incident = light.incident(position);
-            let l = incident.to_light;
-            let n_dot_l = normal.dot(l);
-            if n_dot_l <= 0.0 || incident.factor == 0.0 {
-                continue;
-            }
-            // ∞·0 → 0, as in `shade_parts`.
-            let e = light.color().mul_limit(Rgb::splat(incident.factor));
-            diffuse += e * n_dot_l.clamp(0.0, 1.0);
-            if specular_on {
-                let base = match material.lobe() {
-                    Lobe::BlinnPhong => n_dot_h(normal, l, v),
-                    Lobe::Phong => (normal * (2.0 * n_dot_l) - l).dot(v),
-                };
-                specular += e.mul_limit(Rgb::splat(kernel.pow(base)));
-            }
-        }
-        ShadeParts {
-            ambient: material.emission() + self.ambient() * material.ambient(),
-            diffuse: diffuse.mul_limit(material.diffuse()),
-            specular: specular.mul_limit(material.specular()),
-        }
+        // The loop of `shade_parts` (per-light colours, two-sided lighting, the ∞·0
+        // guards), with the kernel's power in place of `powf`.
+        self.sum_lights(material, position, normal, |m, n, l, v, n_dot_l| {
+            let base = match m.lobe() {
+                Lobe::BlinnPhong => n_dot_h(n, l, v),
+                Lobe::Phong => (n * (2.0 * n_dot_l) - l).dot(v),
+            };
+            kernel.pow(base)
+        })
     }
 }
