@@ -107,3 +107,32 @@ fn invalid_values_are_refused() {
     let e = serde_json::from_str::<Light>(no_attenuation).unwrap_err().to_string();
     assert!(e.contains("attenuation"), "{e}");
 }
+
+proptest! {
+    #[test]
+    fn per_light_colours_round_trip(to_light in direction(), a in rgb(), d in rgb(), s in rgb()) {
+        let l = Light::directional(to_light, Rgb::WHITE).with_ambient(a).with_diffuse(d).with_specular(s);
+        prop_assert_eq!(round_trip(&l), l);
+    }
+}
+
+#[test]
+fn light_colour_forms() {
+    // A one-colour light is written as `color`; three colours by name.
+    let one = Light::directional(Vec3::Z, Rgb::splat(0.5));
+    let json = serde_json::to_string(&one).unwrap();
+    assert!(json.contains("\"color\"") && !json.contains("\"diffuse\""), "{json}");
+    let three = one.with_ambient(Rgb::splat(0.25));
+    let json = serde_json::to_string(&three).unwrap();
+    assert!(json.contains("\"ambient\"") && json.contains("\"specular\"") && !json.contains("\"color\""), "{json}");
+    // `color` with an extra `ambient` reads as the one-colour light plus that ambient.
+    let l: Light = serde_json::from_str(
+        r#"{"source": {"Directional": {"to_light": [0, 0, 1]}}, "color": {"r": 0.5, "g": 0.5, "b": 0.5},
+            "ambient": {"r": 0.25, "g": 0.25, "b": 0.25}}"#,
+    )
+    .unwrap();
+    assert_eq!(l, three);
+    // No colour at all is an error naming `color`.
+    let e = serde_json::from_str::<Light>(r#"{"source": {"Directional": {"to_light": [0, 0, 1]}}}"#).unwrap_err();
+    assert!(e.to_string().contains("color"), "{e}");
+}

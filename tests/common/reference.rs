@@ -1,9 +1,12 @@
-//! An independent, deliberately naive f64 implementation of the seed's illumination
-//! equation with OpenGL's light semantics, written from the formulas (not from the
-//! crate's sources), used to check both `Lighting::shade` and its f64 twin.
+//! An independent, deliberately naive f64 implementation of OpenGL 2.1's lighting
+//! equation (§2.14.1), written from the specification's formula (not from the crate's
+//! sources), used to check both `Lighting::shade` and its f64 twin.
 //!
-//! `I = ke + Ia ⊙ ka + Σᵢ fᵢ·Iᵢ ⊙ (kd·(N·Lᵢ) + ks·lobeᵢ)`, lights with `N·Lᵢ ≤ 0` skipped,
-//! `fᵢ = 1 / (kc + kl·d + kq·d²)` for point lights (1 for directional ones).
+//! `c = e + a_cs ⊙ a_cm + Σᵢ attᵢ·(a_cli ⊙ a_cm + (n·VP)·d_cli ⊙ d_cm + fᵢ·(n·h)^s·s_cli ⊙ s_cm)`
+//! in the specification's names: `attᵢ = 1 / (kc + kl·d + kq·d²)` for point lights (1 for
+//! directional ones), `fᵢ = 1` where `n·VP > 0` else 0, and the diffuse term clamped at 0.
+//! A one-colour light is `a_cli = 0`, `d_cli = s_cli`. Two-sided lighting
+//! (`GL_LIGHT_MODEL_TWO_SIDE`): where `n·v < 0`, `n` is negated and the back material used.
 
 use super::tolerance::*;
 use glam::DVec3;
@@ -13,7 +16,8 @@ use phong::{Light, Lobe, Material, Rgb, Source, Viewer};
 pub struct Reference {
     pub color: [f64; 3],
     pub bound: [f64; 3],
-    /// Whether some light has `|N·L|` inside the gate band (f32 may gate differently).
+    /// Whether some light has `|N·L|` inside the gate band (f32 may gate differently),
+    /// or (two-sided) `|N·V|` is (f32 may choose the other side).
     pub near_gate: bool,
 }
 
@@ -21,14 +25,35 @@ fn c64(c: Rgb) -> [f64; 3] {
     [c.r.into(), c.g.into(), c.b.into()]
 }
 
-/// Spot cones are not modelled here: callers pass lights without one.
+/// Spot cones are not modelled here: callers pass lights without one. One-sided.
 pub fn shade(ambient: Rgb, lights: &[Light], viewer: Viewer, m: &Material, p: glam::Vec3, n: glam::Vec3) -> Reference {
+    shade_sided(ambient, lights, viewer, None, m, p, n)
+}
+
+/// [`shade`] with two-sided lighting when `back` is `Some(back material)`.
+pub fn shade_sided(
+    ambient: Rgb,
+    lights: &[Light],
+    viewer: Viewer,
+    back: Option<&Material>,
+    front: &Material,
+    p: glam::Vec3,
+    n: glam::Vec3,
+) -> Reference {
     let (p, n) = (p.as_dvec3(), n.as_dvec3());
     let v = match viewer {
         Viewer::Infinite(d) => d.as_dvec3(),
         Viewer::Local(eye) => eye.as_dvec3() - p,
     };
     let v = if v.length() == 0.0 { DVec3::ZERO } else { v / v.length() };
+    let mut near_gate = false;
+    let (m, n) = match back {
+        Some(back) => {
+            near_gate |= n.dot(v).abs() <= 2.0 * GATE_BAND;
+            if n.dot(v) < 0.0 { (back, -n) } else { (front, n) }
+        }
+        None => (front, n),
+    };
     let (ka, kd, ks, ke) = (c64(m.ambient()), c64(m.diffuse()), c64(m.specular()), c64(m.emission()));
     let ia = c64(ambient);
     let s = f64::from(m.shininess());
@@ -38,7 +63,6 @@ pub fn shade(ambient: Rgb, lights: &[Light], viewer: Viewer, m: &Material, p: gl
         color[k] = ke[k] + ia[k] * ka[k];
         bound[k] = SHADE_REL * color[k];
     }
-    let mut near_gate = false;
     for light in lights {
         assert!(light.spot().is_none(), "the reference does not model spot cones");
         let (l, f) = match light.source() {
@@ -51,6 +75,13 @@ pub fn shade(ambient: Rgb, lights: &[Light], viewer: Viewer, m: &Material, p: gl
                 (d / dist, 1.0 / (kc + kl * dist + kq * dist * dist))
             }
         };
+        // The light's ambient term: attenuated, not gated by n·VP.
+        let la = c64(light.ambient());
+        for k in 0..3 {
+            let a = f * la[k] * ka[k];
+            color[k] += a;
+            bound[k] += SHADE_REL * a;
+        }
         let n_dot_l = n.dot(l);
         near_gate |= n_dot_l.abs() <= 2.0 * GATE_BAND;
         if n_dot_l <= 0.0 {
@@ -70,13 +101,13 @@ pub fn shade(ambient: Rgb, lights: &[Light], viewer: Viewer, m: &Material, p: gl
             let lobe = if s == 0.0 { 1.0 } else { base.powf(s) };
             (lobe, lobe_tolerance_with(base, s, SHADE_BASE_ABS))
         };
-        let i = c64(light.color());
+        let (id, is) = (c64(light.diffuse()), c64(light.specular()));
         for k in 0..3 {
-            let w = f * i[k];
-            let diffuse = w * kd[k] * n_dot_l;
-            let specular = w * ks[k] * lobe;
+            let diffuse = f * id[k] * kd[k] * n_dot_l;
+            let specular = f * is[k] * ks[k] * lobe;
             color[k] += diffuse + specular;
-            bound[k] += SHADE_REL * (diffuse + specular) + w * kd[k] * SHADE_DOT_ABS + w * ks[k] * lobe_err;
+            bound[k] +=
+                SHADE_REL * (diffuse + specular) + f * id[k] * kd[k] * SHADE_DOT_ABS + f * is[k] * ks[k] * lobe_err;
         }
     }
     Reference { color, bound, near_gate }
