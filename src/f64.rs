@@ -54,11 +54,12 @@ mod serde_forms;
 mod viewer;
 
 pub use crate::lobe::Lobe;
+pub use crate::mtl_report::{MtlColorSpace, MtlDropped, MtlFeature};
 pub use error::{LightError, MaterialError, ParameterError};
 pub use light::{Attenuation, Incident, Light, Source, Spot};
 pub use lighting::{Lighting, ShadeParts};
 pub use material::Material;
-pub use mtl::{Mtl, MtlError};
+pub use mtl::{Mtl, MtlError, MtlMapping};
 pub use rgb::Rgb;
 pub use viewer::Viewer;
 

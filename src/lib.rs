@@ -67,6 +67,8 @@
 //!   hold a material or light they would refuse. Turns on `glam/serde`.
 //! - `bytemuck`: `Pod` and `Zeroable` for [`Rgb`] and [`GpuMaterial`] (the material laid
 //!   out for std140/std430 shader buffers). Turns on `glam/bytemuck`.
+//! - `tobj`: [`Material::from_tobj`] and [`Mtl::from_tobj`], an MTL material read by
+//!   [`tobj`](https://docs.rs/tobj) mapped in one call (needs `std`).
 //! - `mint`: glam's own [`mint`](https://docs.rs/mint) conversions, so `mint::Vector3`
 //!   values from other crates convert to the `Vec3` this API takes with `.into()`.
 //!
@@ -86,6 +88,9 @@ compile_error!(
 mod gpu_material;
 mod lobe;
 mod math;
+mod mtl_report;
+#[cfg(feature = "tobj")]
+mod mtl_tobj;
 mod single;
 
 pub mod batch;

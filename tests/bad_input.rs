@@ -751,9 +751,10 @@ proptest! {
     /// MTL gives a material whose fields pass `Material::new`'s rules.
     #[test]
     fn mtl_and_gpu_over_any_bits(illum in any::<u32>(), ka in rgb(), kd in rgb(), ks in rgb(), ns in bits(), m in any_material()) {
-        let mtl = phong::Mtl { illum, ka, kd, ks, ns };
-        if let Ok(mat) = Material::from_mtl(&mtl) {
-            let again = Material::new(mat.ambient(), mat.diffuse(), mat.specular(), mat.shininess());
+        let mtl = phong::Mtl { illum: Some(illum), ka: Some(ka), kd: Some(kd), ks: Some(ks), ke: Some(ka), ns: Some(ns), ..phong::Mtl::EMPTY };
+        if let Ok(mat) = Material::from_mtl(&mtl, phong::MtlColorSpace::Srgb).map(|m| m.material) {
+            let again = Material::new(mat.ambient(), mat.diffuse(), mat.specular(), mat.shininess())
+                .and_then(|x| x.with_emission(mat.emission()));
             prop_assert!(again.is_ok(), "from_mtl accepted {mtl:?} as {mat:?}");
         }
         let g = phong::GpuMaterial::from(m);
