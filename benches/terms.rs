@@ -1,15 +1,21 @@
-//! Each reflection term and `Lighting::shade` with 1, 4 and 16 lights, next to a naive,
+//! Each reflection term and `Lighting::shade` with 1–4 and 16 lights, next to a naive,
 //! hand-written glam version of the same formula (no clamps beyond the formula's own
 //! `max`, no NaN or overflow handling, no scaled normalisation): the cost of the crate's
-//! guarantees, which should be close to nothing.
+//! guarantees, which should be close to nothing (target: `shade` within 1.1× naive with
+//! 1–4 lights).
 //!
-//! Run: `cargo bench --bench terms`. Each iteration evaluates 1024 samples.
+//! Run: `cargo bench --bench terms`. Each iteration evaluates 1024 samples. Before the
+//! criterion groups, an interleaved table prints `shade` / naive ratios measured in one run
+//! (rounds alternate the variants, the median per variant is kept), including the cost of
+//! normalising the normal inside the call (issue 15's "one normal policy"):
+//! `cargo bench --bench terms -- --ratios-only` prints the table alone.
 
-use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
+use criterion::{BenchmarkId, Criterion, Throughput, criterion_group};
 use glam::Vec3;
 use phong::reflection::{blinn_phong, lambert, phong};
 use phong::{Light, Lighting, Lobe, Material, Rgb, Viewer};
 use std::hint::black_box;
+use std::time::Instant;
 
 const SAMPLES: usize = 1024;
 const SHININESS: f32 = 50.0;
@@ -94,7 +100,7 @@ fn shade(c: &mut Criterion) {
         let m = Material::new(Rgb::splat(0.1), Rgb::new(0.7, 0.2, 0.2), Rgb::splat(0.5), SHININESS)
             .unwrap()
             .with_lobe(lobe);
-        for count in [1usize, 4, 16] {
+        for count in [1usize, 2, 3, 4, 16] {
             let raw: Vec<(Vec3, Vec3)> =
                 units(6, count).into_iter().zip(units(7, count)).map(|(d, c)| (d * 8.0, c.abs())).collect();
             let lights: Vec<Light> = raw.iter().map(|&(p, c)| Light::point(p, c.into())).collect();
@@ -113,9 +119,67 @@ fn shade(c: &mut Criterion) {
     g.finish();
 }
 
+/// The interleaved ratio table: per lobe and light count, `shade`, `shade` of a normal
+/// normalised first (what normalising inside `shade` would cost), and the naive formula,
+/// timed in alternating rounds; medians in ns per sample and the ratios to naive.
+fn ratios() {
+    const ROUNDS: usize = 41;
+    const REPS: usize = 20;
+    let ns = units(4, SAMPLES);
+    let ps: Vec<Vec3> = units(5, SAMPLES).into_iter().map(|u| u * 0.5).collect();
+    let eye = Vec3::new(0.0, 0.0, 10.0);
+    println!("shade vs naive, ns/sample (median of {ROUNDS} interleaved rounds of {REPS}×{SAMPLES} samples)");
+    println!(
+        "{:<12} {:>6} {:>8} {:>8} {:>8} {:>8} {:>10}",
+        "lobe", "lights", "naive", "shade", "ratio", "+normal", "ratio"
+    );
+    for lobe in [Lobe::BlinnPhong, Lobe::Phong] {
+        let m = Material::new(Rgb::splat(0.1), Rgb::new(0.7, 0.2, 0.2), Rgb::splat(0.5), SHININESS)
+            .unwrap()
+            .with_lobe(lobe);
+        for count in 1usize..=4 {
+            let raw: Vec<(Vec3, Vec3)> =
+                units(6, count).into_iter().zip(units(7, count)).map(|(d, c)| (d * 8.0, c.abs())).collect();
+            let lights: Vec<Light> = raw.iter().map(|&(p, c)| Light::point(p, c.into())).collect();
+            let scene = Lighting::new(Rgb::splat(0.2), &lights, Viewer::Local(eye));
+            let time = |f: &dyn Fn() -> f32| {
+                let t = Instant::now();
+                for _ in 0..REPS {
+                    black_box(f());
+                }
+                t.elapsed().as_secs_f64() * 1e9 / (REPS * SAMPLES) as f64
+            };
+            let naive =
+                || ns.iter().zip(&ps).map(|(&n, &p)| naive_shade(Vec3::splat(0.2), &raw, eye, &m, p, n).x).sum();
+            let shade = || ns.iter().zip(&ps).map(|(&n, &p)| scene.shade(&m, p, black_box(n)).r).sum();
+            let normal = || ns.iter().zip(&ps).map(|(&n, &p)| scene.shade(&m, p, black_box(n).normalize()).r).sum();
+            let mut t = [Vec::new(), Vec::new(), Vec::new()];
+            for _ in 0..ROUNDS {
+                t[0].push(time(&naive));
+                t[1].push(time(&shade));
+                t[2].push(time(&normal));
+            }
+            let med = |v: &mut Vec<f64>| {
+                v.sort_by(f64::total_cmp);
+                v[v.len() / 2]
+            };
+            let [a, b, c] = t.each_mut().map(med);
+            let name = if lobe == Lobe::Phong { "phong" } else { "blinn_phong" };
+            println!("{name:<12} {count:>6} {a:>8.2} {b:>8.2} {:>8.3} {c:>8.2} {:>10.3}", b / a, c / a);
+        }
+    }
+}
+
 criterion_group! {
     name = benches;
     config = Criterion::default().warm_up_time(std::time::Duration::from_millis(500)).measurement_time(std::time::Duration::from_secs(2));
     targets = terms, shade
 }
-criterion_main!(benches);
+fn main() {
+    ratios();
+    if std::env::args().any(|a| a == "--ratios-only") {
+        return;
+    }
+    benches();
+    Criterion::default().configure_from_args().final_summary();
+}

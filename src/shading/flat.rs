@@ -16,6 +16,9 @@ use glam::Vec3;
 /// last by default, the first with `GL_FIRST_VERTEX_CONVENTION`; Direct3D uses the
 /// first). [`Flat::provoking`] gives that variant; it costs nothing extra.
 ///
+/// Two-sided lighting ([`Lighting::with_two_sided`]) decides the side once per face, from
+/// the face normal at the centroid (OpenGL decides per polygon too, from its winding).
+///
 /// ```
 /// use phong::shading::{Flat, Triangle};
 /// use phong::{Light, Lighting, Material, Rgb, Viewer};

@@ -14,6 +14,9 @@ use glam::Vec3;
 /// The vertex normals are normalised once here (a zero one is replaced by the face normal).
 /// `bary` must be perspective-corrected barycentric weights summing to 1.
 ///
+/// Two-sided lighting ([`Lighting::with_two_sided`]) decides the side per vertex (OpenGL:
+/// per polygon), so a face whose vertex normals straddle the silhouette blends the two.
+///
 /// ```
 /// use phong::shading::{Gouraud, Triangle};
 /// use phong::{Light, Lighting, Material, Rgb, Viewer};

@@ -26,6 +26,9 @@ use glam::Vec3;
 /// Borrows nothing but the lights (it copies the [`Lighting`] and the [`Material`]), hence
 /// the lifetime.
 ///
+/// Two-sided lighting ([`Lighting::with_two_sided`]) decides the side per sample, from the
+/// interpolated normal (OpenGL: per polygon); a back material is borrowed with the lights.
+///
 /// ```
 /// use phong::shading::{Gouraud, PhongShading, Triangle};
 /// use phong::{Light, Lighting, Material, Rgb, Viewer};
