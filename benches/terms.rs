@@ -70,6 +70,11 @@ fn terms(c: &mut Criterion) {
     g.finish();
 }
 
+/// The sum of the three channels (every channel is computed and read).
+fn channels(c: Rgb) -> f32 {
+    c.r + c.g + c.b
+}
+
 /// A naive `shade`: the same formula written out directly with glam vectors as colours.
 fn naive_shade(ambient: Vec3, lights: &[(Vec3, Vec3)], eye: Vec3, m: &Material, p: Vec3, n: Vec3) -> Vec3 {
     let (ka, kd, ks): (Vec3, Vec3, Vec3) = (m.ambient().into(), m.diffuse().into(), m.specular().into());
@@ -107,11 +112,14 @@ fn shade(c: &mut Criterion) {
             let scene = Lighting::new(Rgb::splat(0.2), &lights, Viewer::Local(eye));
             let lobe_name = if lobe == Lobe::Phong { "phong" } else { "blinn_phong" };
             g.bench_with_input(BenchmarkId::new(format!("{lobe_name}/phong"), count), &count, |b, _| {
-                b.iter(|| ns.iter().zip(&ps).map(|(&n, &p)| scene.shade(&m, p, n).r).sum::<f32>())
+                b.iter(|| ns.iter().zip(&ps).map(|(&n, &p)| channels(scene.shade(&m, p, black_box(n)))).sum::<f32>())
             });
             g.bench_with_input(BenchmarkId::new(format!("{lobe_name}/naive"), count), &count, |b, _| {
                 b.iter(|| {
-                    ns.iter().zip(&ps).map(|(&n, &p)| naive_shade(Vec3::splat(0.2), &raw, eye, &m, p, n).x).sum::<f32>()
+                    ns.iter()
+                        .zip(&ps)
+                        .map(|(&n, &p)| naive_shade(Vec3::splat(0.2), &raw, eye, &m, p, black_box(n)).element_sum())
+                        .sum::<f32>()
                 })
             });
         }
@@ -121,18 +129,23 @@ fn shade(c: &mut Criterion) {
 
 /// The interleaved ratio table: per lobe and light count, `shade`, `shade` of a normal
 /// normalised first (what normalising inside `shade` would cost), and the naive formula,
-/// timed in alternating rounds; medians in ns per sample and the ratios to naive.
+/// timed in alternating rounds of about 0.1 ms each (short enough that most rounds run
+/// undisturbed on a loaded machine); the minimum over rounds in ns per sample (the least
+/// disturbed round, the usual estimator under contention), the median beside it, and the
+/// ratios of the minima to naive.
 fn ratios() {
-    const ROUNDS: usize = 41;
-    const REPS: usize = 20;
+    const ROUNDS: usize = 301;
+    const REPS: usize = 2;
     let ns = units(4, SAMPLES);
     let ps: Vec<Vec3> = units(5, SAMPLES).into_iter().map(|u| u * 0.5).collect();
     let eye = Vec3::new(0.0, 0.0, 10.0);
-    println!("shade vs naive, ns/sample (median of {ROUNDS} interleaved rounds of {REPS}×{SAMPLES} samples)");
+    println!("shade vs naive, ns/sample: min (median) of {ROUNDS} interleaved rounds of {REPS}x{SAMPLES} samples");
     println!(
         "{:<12} {:>6} {:>8} {:>8} {:>8} {:>8} {:>10}",
         "lobe", "lights", "naive", "shade", "ratio", "+normal", "ratio"
     );
+    // Every channel of the result is summed, in both: the naive function is inlined here,
+    // and reading one channel would let the compiler drop the other two from it alone.
     for lobe in [Lobe::BlinnPhong, Lobe::Phong] {
         let m = Material::new(Rgb::splat(0.1), Rgb::new(0.7, 0.2, 0.2), Rgb::splat(0.5), SHININESS)
             .unwrap()
@@ -149,23 +162,36 @@ fn ratios() {
                 }
                 t.elapsed().as_secs_f64() * 1e9 / (REPS * SAMPLES) as f64
             };
-            let naive =
-                || ns.iter().zip(&ps).map(|(&n, &p)| naive_shade(Vec3::splat(0.2), &raw, eye, &m, p, n).x).sum();
-            let shade = || ns.iter().zip(&ps).map(|(&n, &p)| scene.shade(&m, p, black_box(n)).r).sum();
-            let normal = || ns.iter().zip(&ps).map(|(&n, &p)| scene.shade(&m, p, black_box(n).normalize()).r).sum();
+            let naive = || {
+                ns.iter()
+                    .zip(&ps)
+                    .map(|(&n, &p)| naive_shade(Vec3::splat(0.2), &raw, eye, &m, p, black_box(n)).element_sum())
+                    .sum()
+            };
+            let shade = || ns.iter().zip(&ps).map(|(&n, &p)| channels(scene.shade(&m, p, black_box(n)))).sum();
+            let normal =
+                || ns.iter().zip(&ps).map(|(&n, &p)| channels(scene.shade(&m, p, black_box(n).normalize()))).sum();
             let mut t = [Vec::new(), Vec::new(), Vec::new()];
             for _ in 0..ROUNDS {
                 t[0].push(time(&naive));
                 t[1].push(time(&shade));
                 t[2].push(time(&normal));
             }
-            let med = |v: &mut Vec<f64>| {
+            let stats = |v: &mut Vec<f64>| {
                 v.sort_by(f64::total_cmp);
-                v[v.len() / 2]
+                (v[0], v[v.len() / 2])
             };
-            let [a, b, c] = t.each_mut().map(med);
+            let [(a, am), (b, bm), (c, cm)] = t.each_mut().map(stats);
             let name = if lobe == Lobe::Phong { "phong" } else { "blinn_phong" };
-            println!("{name:<12} {count:>6} {a:>8.2} {b:>8.2} {:>8.3} {c:>8.2} {:>10.3}", b / a, c / a);
+            let cell = |min: f64, med: f64| format!("{min:.2} ({med:.2})");
+            println!(
+                "{name:<12} {count:>6} {:>16} {:>16} {:>7.3} {:>16} {:>7.3}",
+                cell(a, am),
+                cell(b, bm),
+                b / a,
+                cell(c, cm),
+                c / a
+            );
         }
     }
 }

@@ -7,7 +7,8 @@
 //! ```
 //!
 //! Figures 1–8 follow the seed document; figure 9 integrates a sphere under a sky with
-//! the `brdf` module's importance samplers (Monte Carlo against the closed form).
+//! the `brdf` module's importance samplers (Monte Carlo against the closed form); figure 10
+//! shows two-sided lighting on a back-lit open surface.
 //!
 //! Every pixel is shaded with the crate's public API in linear RGB and encoded to sRGB
 //! once, when the PNG is written (`phong::srgb`). It prints one line per file and a
@@ -30,6 +31,8 @@ mod schemes;
 mod sheet;
 #[path = "gallery/spheres.rs"]
 mod spheres;
+#[path = "gallery/two_sided.rs"]
+mod two_sided;
 
 use std::error::Error;
 use std::path::PathBuf;
@@ -54,6 +57,7 @@ fn main() -> Result<(), Box<dyn Error>> {
     figures.extend(schemes.chooser);
     figures.push(lobes::lobes());
     figures.push(path_traced::path_traced(&mut shade_calls));
+    figures.push(two_sided::two_sided(&mut shade_calls));
     figures.sort_by_key(|f| f.file);
     let sheet = sheet::contact_sheet(&figures);
     figures.push(sheet);

@@ -93,8 +93,9 @@ impl<'a> Lighting<'a> {
     /// face: with the normal flipped (`−N`) and the [back material](Lighting::with_back_material)
     /// if one is set (else the same material). Decided per shaded point, see
     /// [`shade`](Lighting::shade). One-sided (the default): the normal is used as given,
-    /// and a back face sees only the ambient and emission terms. Turning it off keeps a
-    /// back material set, unused.
+    /// so a back face gets ambient and emission, plus only the lights on the front side
+    /// of the surface (light that reaches the side the viewer does not see). Turning it
+    /// off keeps a back material set, unused.
     ///
     /// ```
     /// use phong::{Light, Lighting, Material, Rgb, Viewer};
