@@ -31,8 +31,8 @@
 //! - **Directions point away from the surface.** `N` is the outward normal, `L` points
 //!   from the surface toward the light, `V` from the surface toward the viewer. (glam's
 //!   `reflect` takes the incident direction, so `R = (-L).reflect(N)`.)
-//! - **Unit length.** The normal passed to [`Lighting::shade`] and the `n`, `l`, `v`
-//!   arguments of the [`reflection`] functions must be unit vectors. Light and viewer
+//! - **Unit length.** The `n`, `l`, `v` arguments of the [`reflection`] functions must be
+//!   unit vectors. [`Lighting::shade`] normalises its normal, as the batch path does. Light and viewer
 //!   directions given to constructors ([`Light::directional`], [`Light::with_spot`],
 //!   [`Viewer::Infinite`] through [`Lighting::new`]) may have any length: they are
 //!   normalised once, there. Positions are in any one space (world or eye) of your choice.

@@ -505,19 +505,24 @@ impl Light {
     #[inline]
     #[must_use]
     pub fn incident(&self, position: Vec3) -> Incident {
-        let (to_light, distance, attenuation) = match self.source {
-            Source::Directional { to_light } => (to_light, Real::INFINITY, 1.0),
-            Source::Point { position: light_at } => {
+        let (to_light, distance, attenuation) = match &self.source {
+            Source::Directional { to_light } => (*to_light, Real::INFINITY, 1.0),
+            Source::Point { position: at } => {
+                // Read field by field: copying the Vec3 out of the enum whole made the
+                // compiler spill it as 8 + 4 bytes and reload it as 4 + 8, a
+                // store-forwarding stall that cost ~12 % of `shade` (perf, benches/terms.rs).
+                let light_at = Vec3::new(at.x, at.y, at.z);
                 let (d, l) = length_and_unit_between(light_at, position);
                 (l, d, self.attenuation.factor(d))
             }
         };
-        let spot = match &self.spot {
-            Some(s) => s.factor(-to_light),
-            None => 1.0,
+        let factor = match &self.spot {
+            // ∞·0 → 0: an attenuation that overflowed (kc ≈ 0 near the light) outside the cone.
+            Some(s) => mul_limit(attenuation, s.factor(-to_light)),
+            // No cone: the factor is the attenuation (× 1, exactly).
+            None => attenuation,
         };
-        // ∞·0 → 0: an attenuation that overflowed (kc ≈ 0 near the light) outside the cone.
-        Incident { to_light, distance, factor: mul_limit(attenuation, spot) }
+        Incident { to_light, distance, factor }
     }
 }
 

@@ -1,5 +1,6 @@
 //! The model: ambient light, the lights and the viewer, and the sum over lights.
 
+use super::direction::unit_or_zero;
 use super::light::Light;
 use super::material::Material;
 use super::real::{Real, Vec3};
@@ -241,7 +242,10 @@ impl<'a> Lighting<'a> {
     /// and the material the back material.
     ///
     /// - `position`: the point, in the same space as the lights and viewer;
-    /// - `normal`: the **unit** surface normal there, pointing out of the surface.
+    /// - `normal`: the surface normal there, pointing out of the surface, of any length:
+    ///   it is normalised here, as the batch path does (one normal policy; the cost is
+    ///   under 1 % of a call, see `benches/terms.rs`). A zero normal has no direction:
+    ///   the point gets ambient and emission only.
     ///
     /// Output: unclamped (HDR) linear RGB, ≥ 0 for valid lights; call
     /// [`Rgb::saturate`] for OpenGL's clamp, then encode to sRGB for display. No
@@ -258,6 +262,8 @@ impl<'a> Lighting<'a> {
     /// // 0.5·0.5 + 0.5·0.8 = 0.65
     /// let c = scene.shade(&m, Vec3::ZERO, Vec3::Z);
     /// assert!((c.g - 0.65).abs() < 1e-6);
+    /// // An interpolated normal of any length gives the same colour (it is normalised).
+    /// assert_eq!(scene.shade(&m, Vec3::ZERO, Vec3::new(0.0, 0.0, 3.0)), c);
     /// # Ok::<(), phong::MaterialError>(())
     /// ```
     #[inline]
@@ -299,6 +305,10 @@ impl<'a> Lighting<'a> {
     where
         F: Fn(&Material, Vec3, Vec3, Vec3, Real) -> Real,
     {
+        // One normal policy with the batch path: the normal is normalised here (any
+        // length; zero stays zero, so a zero normal is unlit; NaN stays NaN). It costs
+        // under 1 % of a one-light call (benches/terms.rs).
+        let normal = unit_or_zero(normal);
         let v = self.viewer.direction_if_normalized(position);
         let (material, normal) = if self.two_sided && normal.dot(v) < 0.0 {
             (self.back.unwrap_or(material), -normal)
@@ -307,17 +317,12 @@ impl<'a> Lighting<'a> {
         };
         // `v != 0` is also true for a NaN `v`, so NaN still reaches the result.
         let specular_on = material.specular != Rgb::BLACK && v != Vec3::ZERO;
-        let mut light_ambient = Rgb::BLACK;
         let mut diffuse = Rgb::BLACK;
         let mut specular = Rgb::BLACK;
         for light in self.lights {
             let incident = light.incident(position);
             let l = incident.to_light;
             let f = incident.factor;
-            if self.light_ambient && f != 0.0 && l != Vec3::ZERO {
-                // Not gated by N·L (OpenGL: the light's ambient term has no N·L factor).
-                light_ambient += light.ambient.mul_limit(Rgb::splat(f));
-            }
             let n_dot_l = normal.dot(l);
             // The gate: no light from behind. A NaN N·L is let through, to show in the
             // result.
@@ -336,11 +341,28 @@ impl<'a> Lighting<'a> {
                 specular += s;
             }
         }
+        // The lights' own ambient terms, in a loop of their own so that the common scene
+        // (one-colour lights, ambient black) carries no extra sum through the loop above.
+        let light_ambient = if self.light_ambient { self.light_ambient_sum(position) } else { Rgb::BLACK };
         ShadeParts {
             ambient: material.emission + (self.ambient * material.ambient + light_ambient.mul_limit(material.ambient)),
             diffuse: diffuse.mul_limit(material.diffuse),
             specular: specular.mul_limit(material.specular),
         }
+    }
+
+    /// `Σᵢ fᵢ·Iaᵢ` over the lights that reach `position` (factor ≠ 0, direction defined):
+    /// not gated by `N·L` (OpenGL: the light's ambient term has no `N·L` factor).
+    #[cold]
+    fn light_ambient_sum(&self, position: Vec3) -> Rgb {
+        let mut sum = Rgb::BLACK;
+        for light in self.lights {
+            let incident = light.incident(position);
+            if incident.factor != 0.0 && incident.to_light != Vec3::ZERO {
+                sum += light.ambient.mul_limit(Rgb::splat(incident.factor));
+            }
+        }
+        sum
     }
 }
 

@@ -172,3 +172,30 @@ fn one_colour_lights_keep_todays_results() {
     assert!((c.r - 0.48).abs() < 1e-6, "{c:?}");
     assert_eq!(lights[0].ambient(), Rgb::BLACK);
 }
+
+proptest! {
+    /// One normal policy: `shade` normalises its normal, as the batch path does, so any
+    /// length gives the unit normal's colour (to rounding), and a zero normal is unlit.
+    #[test]
+    fn shade_normalises_the_normal(sc in scene(), k in prop_oneof![1e-3f32..0.5, 2.0f32..1e3]) {
+        let s = sc.lighting();
+        let unit = s.shade(&sc.front, sc.position, sc.normal);
+        let scaled = s.shade(&sc.front, sc.position, sc.normal * k);
+        // Normalising n·k rounds differently from n by a few ulps of each component.
+        let tol = 1e-4 * (1.0 + unit.max_channel());
+        prop_assert!((scaled - unit).abs().max_channel() <= tol, "k={} unit={:?} scaled={:?} {:?}", k, unit, scaled, sc);
+    }
+}
+
+#[test]
+fn a_long_normal_is_not_a_brighter_one() {
+    // Issue 15's case: a normal of length 3 at 66.4° from the light (N·L ≈ 0.40 for the
+    // unit normal) gave 1.0 when the unnormalised N·L = 1.2 was clamped; now ≈ 0.40.
+    let lights = [Light::directional(Vec3::new(0.0, 0.9165, 0.4), Rgb::WHITE)];
+    let s = Lighting::new(Rgb::BLACK, &lights, Viewer::OPENGL_DEFAULT);
+    let m = Material::new(Rgb::BLACK, Rgb::WHITE, Rgb::BLACK, 1.0).unwrap();
+    let c = s.shade(&m, Vec3::ZERO, Vec3::new(0.0, 0.0, 3.0));
+    assert!((c.r - 0.4).abs() < 1e-3, "{c:?}");
+    // A zero normal has no direction: ambient and emission only (here black).
+    assert_eq!(s.shade(&m, Vec3::ZERO, Vec3::ZERO), Rgb::BLACK);
+}

@@ -40,7 +40,9 @@ pub fn shade_sided(
     p: glam::Vec3,
     n: glam::Vec3,
 ) -> Reference {
+    // `shade` normalises the normal (its one normal policy): so does the reference.
     let (p, n) = (p.as_dvec3(), n.as_dvec3());
+    let n = if n.length() == 0.0 { n } else { n / n.length() };
     let v = match viewer {
         Viewer::Infinite(d) => d.as_dvec3(),
         Viewer::Local(eye) => eye.as_dvec3() - p,
