@@ -372,10 +372,8 @@ mod tests {
         }
         let extras = Mtl { dissolve: Some(0.5), optical_density: Some(1.5), maps: true, pbr: true, ..BLOCK };
         let m = Material::from_mtl_strict(&extras, LIN).unwrap();
-        assert_eq!(
-            m.dropped.to_string(),
-            "transparency (d/Tr), index of refraction (Ni), texture maps, PBR extensions"
-        );
+        let all = [MtlFeature::Dissolve, MtlFeature::OpticalDensity, MtlFeature::Maps, MtlFeature::Pbr];
+        assert!(m.dropped.iter().eq(all), "{}", m.dropped);
         let opaque = Mtl { dissolve: Some(1.0), optical_density: Some(1.0), ..BLOCK };
         assert!(Material::from_mtl(&opaque, LIN).unwrap().dropped.is_empty());
     }

@@ -40,7 +40,7 @@ impl Lighting<'_> {
     /// and `baseᵢ` is `R·V` or `N·H` for the material's lobe. The kernel's exponent is
     /// used in place of `material.shininess()`: build it for that exponent, e.g. with
     /// [`Precision::kernel`](super::Precision::kernel). Inputs, units and edge cases are
-    /// those of [`shade`](Lighting::shade) (unit `normal`, NaN in → NaN out); the result
+    /// those of [`shade`](Lighting::shade) (the normal normalised, NaN in → NaN out); the result
     /// differs from `shade` by at most the kernel's error times `ks·Σ fᵢ·Iᵢ`. With
     /// [`Exact`](super::Exact) it equals `shade` bit for bit. `shade` itself is unchanged
     /// and does not pay for this choice.
