@@ -62,8 +62,9 @@ impl Attenuation {
     #[must_use]
     pub fn factor(&self, d: Real) -> Real {
         if self.linear == 0.0 && self.quadratic == 0.0 {
-            // No distance terms (the default): independent of d, also at d = ∞.
-            return 1.0 / self.constant;
+            // No distance terms: independent of d, also at d = ∞. OpenGL's default
+            // (kc = 1) needs no division: 1/1 = 1 exactly.
+            return if self.constant == 1.0 { 1.0 } else { 1.0 / self.constant };
         }
         if d == Real::INFINITY {
             // Horner's form below would make 0·∞ = NaN for a zero `kl` or `kq`: the limit
