@@ -31,8 +31,8 @@
 //! - **Directions point away from the surface.** `N` is the outward normal, `L` points
 //!   from the surface toward the light, `V` from the surface toward the viewer. (glam's
 //!   `reflect` takes the incident direction, so `R = (-L).reflect(N)`.)
-//! - **Unit length.** The normal passed to [`Lighting::shade`] and the `n`, `l`, `v`
-//!   arguments of the [`reflection`] functions must be unit vectors. Light and viewer
+//! - **Unit length.** The `n`, `l`, `v` arguments of the [`reflection`] functions must be
+//!   unit vectors. [`Lighting::shade`] normalises its normal, as the batch path does. Light and viewer
 //!   directions given to constructors ([`Light::directional`], [`Light::with_spot`],
 //!   [`Viewer::Infinite`] through [`Lighting::new`]) may have any length: they are
 //!   normalised once, there. Positions are in any one space (world or eye) of your choice.
@@ -68,6 +68,8 @@
 //! - `bytemuck`: `Pod` and `Zeroable` for [`Rgb`], [`GpuMaterial`], [`GpuLight`] and
 //!   [`GpuViewer`] (the material, light and viewer laid out for std140/std430 shader
 //!   buffers; [`wgsl`] is the shader side). Turns on `glam/bytemuck`.
+//! - `tobj`: [`Material::from_tobj`] and [`Mtl::from_tobj`], an MTL material read by
+//!   [`tobj`](https://docs.rs/tobj) mapped in one call (needs `std`).
 //! - `mint`: glam's own [`mint`](https://docs.rs/mint) conversions, so `mint::Vector3`
 //!   values from other crates convert to the `Vec3` this API takes with `.into()`.
 //!
@@ -89,6 +91,9 @@ mod gpu_material;
 mod gpu_viewer;
 mod lobe;
 mod math;
+mod mtl_report;
+#[cfg(feature = "tobj")]
+mod mtl_tobj;
 mod single;
 
 pub mod batch;

@@ -126,6 +126,12 @@ proptest! {
         let (a, b) = (back.spot().unwrap(), spot.spot().unwrap());
         prop_assert_eq!((a.direction(), a.cutoff(), a.exponent()), (b.direction(), b.cutoff(), b.exponent()));
     }
+
+    #[test]
+    fn per_light_colours_round_trip(to_light in direction(), a in rgb(), d in rgb(), s in rgb()) {
+        let l = Light::directional(to_light, Rgb::WHITE).with_ambient(a).with_diffuse(d).with_specular(s);
+        prop_assert_eq!(round_trip(&l), l);
+    }
 }
 
 #[test]
@@ -136,4 +142,25 @@ fn f64_directions_that_are_not_unit_are_still_normalised() {
     let l: phong::f64::Light = serde_json::from_str(json).unwrap();
     let phong::f64::Source::Directional { to_light } = l.source() else { panic!("{l:?}") };
     assert!((to_light.length() - 1.0).abs() < 1e-15, "{to_light}");
+}
+
+#[test]
+fn light_colour_forms() {
+    // A one-colour light is written as `color`; three colours by name.
+    let one = Light::directional(Vec3::Z, Rgb::splat(0.5));
+    let json = serde_json::to_string(&one).unwrap();
+    assert!(json.contains("\"color\"") && !json.contains("\"diffuse\""), "{json}");
+    let three = one.with_ambient(Rgb::splat(0.25));
+    let json = serde_json::to_string(&three).unwrap();
+    assert!(json.contains("\"ambient\"") && json.contains("\"specular\"") && !json.contains("\"color\""), "{json}");
+    // `color` with an extra `ambient` reads as the one-colour light plus that ambient.
+    let l: Light = serde_json::from_str(
+        r#"{"source": {"Directional": {"to_light": [0, 0, 1]}}, "color": {"r": 0.5, "g": 0.5, "b": 0.5},
+            "ambient": {"r": 0.25, "g": 0.25, "b": 0.25}}"#,
+    )
+    .unwrap();
+    assert_eq!(l, three);
+    // No colour at all is an error naming `color`.
+    let e = serde_json::from_str::<Light>(r#"{"source": {"Directional": {"to_light": [0, 0, 1]}}}"#).unwrap_err();
+    assert!(e.to_string().contains("color"), "{e}");
 }

@@ -41,7 +41,7 @@ impl Lighting<'_> {
     /// and `baseᵢ` is `R·V` or `N·H` for the material's lobe. The kernel's exponent is
     /// used in place of `material.shininess()`: build it for that exponent, e.g. with
     /// [`Precision::kernel`](super::Precision::kernel). Inputs, units and edge cases are
-    /// those of [`shade`](Lighting::shade) (unit `normal`, NaN in → NaN out, whatever the
+    /// those of [`shade`](Lighting::shade) (the normal normalised, NaN in → NaN out, whatever the
     /// kernel gives for a NaN base: a NaN `R·V` or `N·H` makes the specular sum NaN); the result
     /// differs from `shade` by at most the kernel's error times `ks·Σ fᵢ·Iᵢ`. With
     /// [`Exact`](super::Exact) it equals `shade` bit for bit. `shade` itself is unchanged
@@ -86,35 +86,16 @@ impl Lighting<'_> {
         position: Vec3,
         normal: Vec3,
     ) -> ShadeParts {
-        let v = self.viewer().direction_if_normalized(position);
-        let specular_on = material.specular() != Rgb::BLACK && v != Vec3::ZERO;
-        let mut diffuse = Rgb::BLACK;
-        let mut specular = Rgb::BLACK;
-        for light in self.lights() {
-            let incident = light.incident(position);
-            let l = incident.to_light;
-            let n_dot_l = normal.dot(l);
-            if n_dot_l <= 0.0 || incident.factor == 0.0 {
-                continue;
-            }
-            // ∞·0 → 0, as in `shade_parts`.
-            let e = light.color().mul_limit(Rgb::splat(incident.factor));
-            diffuse += e * n_dot_l.clamp(0.0, 1.0);
-            if specular_on {
-                let base = match material.lobe() {
-                    Lobe::BlinnPhong => n_dot_h(normal, l, v),
-                    Lobe::Phong => (normal * (2.0 * n_dot_l) - l).dot(v),
-                };
-                // A NaN base (a NaN viewer direction, say) gives NaN, as `shade` does: the
-                // kernels' result for NaN is unspecified (`n = 0` gives 1).
-                let power = if base.is_nan() { f32::NAN } else { kernel.pow(base) };
-                specular += e.mul_limit(Rgb::splat(power));
-            }
-        }
-        ShadeParts {
-            ambient: material.emission() + self.ambient() * material.ambient(),
-            diffuse: diffuse.mul_limit(material.diffuse()),
-            specular: specular.mul_limit(material.specular()),
-        }
+        // The loop of `shade_parts` (per-light colours, two-sided lighting, the ∞·0
+        // guards), with the kernel's power in place of `powf`.
+        self.sum_lights(material, position, normal, |m, n, l, v, n_dot_l| {
+            let base = match m.lobe() {
+                Lobe::BlinnPhong => n_dot_h(n, l, v),
+                Lobe::Phong => (n * (2.0 * n_dot_l) - l).dot(v),
+            };
+            // A NaN base (a NaN viewer direction, say) gives NaN, as `shade` does: the
+            // kernels' result for NaN is unspecified (`n = 0` gives 1).
+            if base.is_nan() { f32::NAN } else { kernel.pow(base) }
+        })
     }
 }
