@@ -24,9 +24,11 @@ use crate::{Light, Source};
 ///
 /// The colours are OpenGL 2.1's three per-light colours (§2.14.1 of the specification):
 /// `ambient` is added as `f·Ia ⊙ ka` wherever the light reaches (lit side or not), `diffuse`
-/// and `specular` scale the two terms. [`Light`] has one colour, so `From<Light>` gives
-/// `ambient` = black and `diffuse` = `specular` = [`Light::color`], which makes the WGSL
-/// `phong_shade` compute exactly what [`Lighting::shade`](crate::Lighting::shade) does.
+/// and `specular` scale the two terms. `From<Light>` copies [`Light::ambient`],
+/// [`Light::diffuse`] and [`Light::specular`]; a one-colour light has `ambient` = black and
+/// `diffuse` = `specular`, for which the WGSL `phong_shade` computes exactly what
+/// [`Lighting::shade`](crate::Lighting::shade) does (with a non-black light ambient the GPU
+/// sums `(Ia + Σ fᵢ·Iaᵢ) ⊙ ka` in that order, which may round differently from the CPU).
 ///
 /// Directions are stored normalised, as [`Light`] holds them; `spot_cos_cutoff` is the
 /// cosine the CPU compares with, so GPU and CPU test the cone edge against the same number.
@@ -88,7 +90,8 @@ impl GpuLight {
 
 impl From<Light> for GpuLight {
     /// Copies every field exactly (directions as the light holds them, normalised);
-    /// `ambient` is black, `diffuse` and `specular` are the light's one colour.
+    /// the three colours are the light's own (for a one-colour light: ambient black,
+    /// diffuse = specular = its colour).
     ///
     /// ```
     /// use phong::{GpuLight, Light, Rgb};
@@ -106,7 +109,6 @@ impl From<Light> for GpuLight {
             Some(s) => (1, s.direction().to_array(), s.cos_cutoff, s.exponent()),
             None => (0, [0.0; 3], 0.0, 0.0),
         };
-        let color: [f32; 3] = light.color().into();
         GpuLight {
             position: position.to_array(),
             kind,
@@ -114,11 +116,11 @@ impl From<Light> for GpuLight {
             spot_cos_cutoff,
             attenuation: [a.constant, a.linear, a.quadratic],
             spot_exponent,
-            ambient: [0.0; 3],
+            ambient: light.ambient().into(),
             spot,
-            diffuse: color,
+            diffuse: light.diffuse().into(),
             _pad0: 0.0,
-            specular: color,
+            specular: light.specular().into(),
             _pad1: 0.0,
         }
     }

@@ -505,20 +505,23 @@ fn bounds(lighting: &Lighting<'_>, material: &Material, triangle: &Triangle, sto
         };
         let (s_lo, s_hi, e_s) = (lobe.lo, lobe.hi, lobe.error);
 
-        // Per channel: g = kd·d + ks·s, the light's term is E·f·g.
-        let (kd, ks, e) = (material.diffuse, material.specular, light.color());
-        let g_lo = kd * d_lo + ks * s_lo;
-        let g_hi = kd * d_hi + ks * s_hi;
+        // Per channel, with the light's three colours (OpenGL 2.1 §2.14.1):
+        // g = ka⊙Ia + kd⊙Id·d + ks⊙Is·s, and the light's term is f·g.
+        let kd = material.diffuse * light.diffuse();
+        let ks = material.specular * light.specular();
+        let ka = material.ambient * light.ambient();
+        let g_lo = ka + kd * d_lo + ks * s_lo;
+        let g_hi = ka + kd * d_hi + ks * s_hi;
         let e_g = kd * e_d + ks * e_s;
         let (f_lo, f_hi) = (ls.factor_lo, ls.factor_hi);
-        lo += e * g_lo * f_lo;
-        hi += e * g_hi * f_hi;
+        lo += g_lo * f_lo;
+        hi += g_hi * f_hi;
         // I(g·f) − g·f = f·(Ig − g) + g·(If − f) + Σ wᵢ(gᵢ − g)(fᵢ − f).
-        let smooth = e * (e_g * f_hi + g_hi * ls.factor_error + (g_hi - g_lo) * (f_hi - f_lo));
-        let width = e * (g_hi * f_hi - g_lo * f_lo);
+        let smooth = e_g * f_hi + g_hi * ls.factor_error + (g_hi - g_lo) * (f_hi - f_lo);
+        let width = g_hi * f_hi - g_lo * f_lo;
         gouraud += min_rgb(smooth, width);
         // N·L has slope 1 in its cosine: ROUNDING, like the lobe's.
-        rounding += e * (kd * ROUNDING + ks * lobe.rounding) * f_hi;
+        rounding += (kd * ROUNDING + ks * lobe.rounding) * f_hi;
         // Further lights only add: once both cheap schemes are out, stop.
         if gouraud.max_channel() > stop && (hi - lo).max_channel() > 2.0 * stop {
             return ErrorBounds::UNBOUNDED;
