@@ -82,3 +82,24 @@ pub fn decode(encoded: f32) -> f32 {
 pub fn decode_u8(code: u8) -> f32 {
     decode_f64(f64::from(code) / 255.0) as f32
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn hand_worked_values() {
+        // 0.5: 1.055 · 0.5^(1/2.4) − 0.055 = 1.055 · 0.749 154 − 0.055 = 0.735 357;
+        // · 255 = 187.52 → 188.
+        assert!((encode(0.5) - 0.735_357).abs() < 1e-6);
+        assert_eq!(encode_u8(0.5), 188);
+        // Code 128: 128/255 = 0.501 961, ((0.501 961 + 0.055)/1.055)^2.4 = 0.215 861.
+        assert!((decode_u8(128) - 0.215_861).abs() < 1e-6);
+        // The line below the knee: 12.92 · 0.003 = 0.038 76 → 255 · 0.038 76 = 9.88 → 10.
+        assert_eq!(encode_u8(0.003), 10);
+        // Clamps: NaN and negatives give 0, HDR gives 255.
+        assert_eq!(encode_u8(f32::NAN), 0);
+        assert_eq!(encode_u8(-2.0), 0);
+        assert_eq!(encode_u8(3.0), 255);
+    }
+}
