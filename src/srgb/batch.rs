@@ -73,8 +73,8 @@ pub fn encode_rgba8(r: &[f32], g: &[f32], b: &[f32], alpha: u8, out: &mut [u8]) 
     Ok(())
 }
 
-/// Pixels per block: the arithmetic pass runs over a block of each channel, then the few
-/// codes too close to a rounding boundary are settled by the table.
+/// Pixels per block (the bits of a `u64` mask): the arithmetic pass runs over a block of
+/// each channel, then the few codes too close to a rounding boundary are settled exactly.
 const BLOCK: usize = 64;
 
 /// The codes of up to [`BLOCK`] values of one channel into `codes[..xs.len()]`.
@@ -85,13 +85,15 @@ fn encode_block(xs: &[f32], codes: &mut [u8; BLOCK]) {
     for ((x, c), u) in xs.iter().zip(codes.iter_mut()).zip(unsure.iter_mut()) {
         (*c, *u) = fast::round(fast::estimate(fast::clamp(*x)));
     }
-    // About 2 % of values, one table comparison each.
-    if unsure.iter().any(|&u| u) {
-        for ((x, c), u) in xs.iter().zip(codes.iter_mut()).zip(unsure) {
-            if u {
-                *c = fast::by_table(fast::clamp(*x));
-            }
+    // About 2 % of values: visit only those (the set bits of a mask, so the loop branches
+    // once per value instead of once per slot) and take the exact single-value path.
+    let mut mask = unsure.iter().enumerate().fold(0u64, |m, (i, &u)| m | (u64::from(u) << i));
+    while mask != 0 {
+        let i = mask.trailing_zeros() as usize;
+        if let (Some(c), Some(&x)) = (codes.get_mut(i), xs.get(i)) {
+            *c = fast::encode_u8(x);
         }
+        mask &= mask - 1;
     }
 }
 
@@ -106,10 +108,11 @@ fn blocks<const CHANNELS: usize>(r: &[f32], g: &[f32], b: &[f32], alpha: u8, out
         encode_block(r, &mut codes[0]);
         encode_block(g, &mut codes[1]);
         encode_block(b, &mut codes[2]);
-        for (i, px) in out.chunks_exact_mut(CHANNELS).enumerate() {
-            px[0] = codes[0][i];
-            px[1] = codes[1][i];
-            px[2] = codes[2][i];
+        let [cr, cg, cb] = &codes;
+        for (((px, &r), &g), &b) in out.chunks_exact_mut(CHANNELS).zip(cr).zip(cg).zip(cb) {
+            px[0] = r;
+            px[1] = g;
+            px[2] = b;
             if CHANNELS == 4 {
                 px[3] = alpha;
             }

@@ -20,7 +20,7 @@
 //!   value, scalarised on many CPUs), so [`estimate`] computes `x^(5/12)` with float
 //!   arithmetic only, off by less than 0.006 codes. Rounding it is already exact wherever
 //!   `a + ½` is not within `EPS = 0.01` of an integer (98 % of inputs); the other 2 % go
-//!   through [`by_table`].
+//!   through [`encode_u8`], one value at a time.
 //!
 //! Both are exact however the arithmetic rounds (with or without fused multiply-add, on any
 //! FPU): only the error bounds matter, and those have wide margins. The exhaustive test
@@ -105,14 +105,6 @@ pub(super) fn round(a: f32) -> (u8, bool) {
     (int(k).clamp(0, 255) as u8, !(EPS..=1.0 - EPS).contains(&frac))
 }
 
-/// The exact code of a clamped `x` by the table: `⌊a⌋` is `code − 1` or `code`.
-#[inline(never)]
-#[cold]
-pub(super) fn by_table(x: f32) -> u8 {
-    let c = estimate(x) as u8; // truncates (a > −0.5) and saturates
-    c + u8::from(x >= THRESHOLDS[usize::from(c) + 1])
-}
-
 /// 2⁻¹³, below which every input encodes to 0 (code value < 0.41), and the float below 1,
 /// which encodes to 255 like 1 itself: the range of the segment table.
 const SEGMENT_MIN: f32 = 1.0 / 8192.0;
@@ -164,10 +156,8 @@ mod tests {
         assert_eq!(encode_u8(ALMOST_ONE), 255);
         // 0.5 is code 127.5 at 0.214 041 14 (decode(0.5)); just above rounds up.
         assert_eq!(encode_u8(0.214_041_2), 128);
-        assert_eq!(by_table(0.214_041_2), 128);
         assert_eq!(encode_u8(0.0), 0);
         assert_eq!(encode_u8(1.0), 255);
-        assert_eq!(by_table(1.0), 255);
         // Line: 255 · 12.92 · 0.001 = 3.2946 → 3.
         assert_eq!(encode_u8(0.001), 3);
         assert_eq!(encode_u8(f32::NAN), 0);
@@ -190,16 +180,5 @@ mod tests {
             }
         }
         assert!(worst.0 < 0.006, "estimate off by {} codes at x = {:e}", worst.0, worst.1);
-    }
-
-    #[test]
-    fn the_table_path_alone_is_exact_at_every_boundary() {
-        // `by_table` is exact wherever the estimate is within ½ code: check it on its own
-        // at both sides of every boundary, where `encode_u8` sends it.
-        for &t in &THRESHOLDS[1..=255] {
-            for x in [t, f32::from_bits(t.to_bits() - 1), f32::from_bits(t.to_bits() + 1)] {
-                assert_eq!(by_table(x), reference::encode_u8(x), "x = {x:e}");
-            }
-        }
     }
 }

@@ -106,6 +106,7 @@ pub fn encode(linear: f32) -> f32 {
 /// assert_eq!(encode_u8(0.214_041_14), 128); // 0.5 encoded is 127.5 → rounds up
 /// assert_eq!(encode_u8(f32::NAN), 0);
 /// ```
+#[inline]
 #[must_use]
 pub fn encode_u8(linear: f32) -> u8 {
     fast::encode_u8(linear)

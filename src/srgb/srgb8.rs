@@ -47,6 +47,7 @@ impl Srgb8 {
     /// use phong::{srgb::Srgb8, Rgb};
     /// assert_eq!(Srgb8::from_linear(Rgb::new(0.0, 1.0, 7.5)), Srgb8::new(0, 255, 255));
     /// ```
+    #[inline]
     #[must_use]
     pub fn from_linear(c: Rgb) -> Srgb8 {
         Srgb8::new(encode_u8(c.r), encode_u8(c.g), encode_u8(c.b))
