@@ -128,7 +128,8 @@ fn pow_f32<const FMA: bool, const L: usize, const E: usize>(x: f32, n: f32, lp: 
 /// bases give up to ≈ 3.2 relative error (1.93 at `n = 0.1`): the bit split does not
 /// rescale them, and `x^n` of a subnormal is still above the `2⁻¹⁴` floor there; the
 /// stated bound is then 4 and [`Precision`](super::Precision) picks [`PolyWide`] instead.
-/// Normal bases keep the 5.5e-4 at every `n`. `x = 0 → 0` (`n > 0`), `x ≥ 1 → 1`,
+/// Normal bases stay within the stated 8e-4 at every `n` (6.5e-4 measured at `n = 32` by
+/// `embedded/examples/errors.rs`). `x = 0 → 0` (`n > 0`), `x ≥ 1 → 1`,
 /// `n = 0 → 1`; results below `2⁻¹²⁶` are flushed to 0. About 26 vector operations per 16
 /// lanes.
 ///
