@@ -35,8 +35,11 @@
 //! difference stays within twice the kernel's stated error plus `(n + 1)·2⁻²⁰` (relative to
 //! the light's energy).
 
+// Top-down: the entry points here, then the prepared scene, then the loops (the portable
+// block loop and the hand-written one), then the instruction sets the latter is written over.
 #[cfg(target_arch = "x86_64")]
 mod isa;
+mod scene;
 mod simd;
 #[cfg(target_arch = "x86_64")]
 mod uniform;
@@ -222,7 +225,7 @@ pub fn shade_on<K: PowerKernel>(
     {
         return Err(BatchError::LengthMismatch);
     }
-    let scene = simd::Scene::new(lighting, material);
+    let scene = scene::Scene::new(lighting, material);
     if scene.needs_positions() && positions.is_none() {
         return Err(BatchError::PositionsRequired);
     }

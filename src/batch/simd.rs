@@ -9,114 +9,15 @@
 
 #![allow(clippy::needless_range_loop, reason = "lane loops index several arrays in step; that is what vectorises")]
 
+use crate::Viewer;
 use crate::power::shade_with::n_dot_h_scaled;
 use crate::power::{LANES, PowerKernel, mad};
-use crate::{Attenuation, Light, Lighting, Material, Rgb, Source, Spot, Viewer};
 use glam::Vec3;
 
+use super::scene::{Prepared, Scene, TINY, Weights, prepare};
 use super::{Soa3, SoaRgbMut};
 
-/// Below this, squared lengths may have lost bits to underflow (as in the scalar code).
-pub(super) const TINY: f32 = f32::MIN_POSITIVE / f32::EPSILON;
-/// Lights prepared once per call; more lights are prepared per block.
-const PREPARED: usize = 16;
-
 type Lanes = [f32; LANES];
-
-/// One light, with everything that is the same for all samples worked out once.
-#[derive(Clone, Copy, Debug)]
-pub(super) enum Prepared {
-    /// Contributes nothing (zero factor or zero direction).
-    Off,
-    /// Directional: `L` and the factor are uniform. `half = (s, inv)` when the viewer is
-    /// infinite too: `N·H = (N·s)·inv`.
-    Directional { l: Vec3, e: Rgb, half: Option<(Vec3, f32)> },
-    /// Point light: `L`, distance and attenuation per sample.
-    Point { at: Vec3, color: Rgb, attenuation: Attenuation, spot: Option<Spot> },
-}
-
-/// The scene as the block loop reads it.
-#[derive(Debug)]
-pub(super) struct Scene<'a> {
-    pub(super) lights: &'a [Light],
-    pub(super) prepared: [Prepared; PREPARED],
-    pub(super) viewer: Viewer,
-    pub(super) ambient: Rgb,
-    pub(super) diffuse: Rgb,
-    pub(super) specular: Rgb,
-    pub(super) specular_on: bool,
-    pub(super) phong: bool,
-    /// All lights directional (and prepared), viewer infinite: [`block_uniform`] applies.
-    pub(super) uniform: bool,
-}
-
-/// `(s, 1/‖s‖)` such that `N·normalize(s) = (N·s')·inv`, rescaled when `‖s‖²` would
-/// under- or overflow; `(0, 0)` for `s = 0`.
-fn half_vector(s: Vec3) -> (Vec3, f32) {
-    let len2 = s.length_squared();
-    if (TINY..f32::INFINITY).contains(&len2) {
-        return (s, 1.0 / crate::math::sqrt(len2));
-    }
-    let m = s.abs().max_element();
-    if m == 0.0 || m.is_nan() {
-        return (Vec3::ZERO, 0.0);
-    }
-    let t = s / m;
-    (t, 1.0 / crate::math::sqrt(t.length_squared()))
-}
-
-fn prepare(light: &Light, viewer: Viewer) -> Prepared {
-    match light.source() {
-        Source::Directional { to_light } => {
-            let factor = light.spot().map_or(1.0, |s| s.factor(-to_light));
-            if factor == 0.0 || to_light == Vec3::ZERO {
-                return Prepared::Off;
-            }
-            let half = match viewer {
-                Viewer::Infinite(v) => Some(half_vector(to_light + v)),
-                Viewer::Local(_) => None,
-            };
-            Prepared::Directional { l: to_light, e: light.color() * factor, half }
-        }
-        Source::Point { position } => {
-            Prepared::Point { at: position, color: light.color(), attenuation: light.attenuation(), spot: light.spot() }
-        }
-    }
-}
-
-impl<'a> Scene<'a> {
-    pub(super) fn new(lighting: &Lighting<'a>, material: &Material) -> Scene<'a> {
-        let viewer = lighting.viewer();
-        let lights = lighting.lights();
-        let mut prepared = [Prepared::Off; PREPARED];
-        for (p, l) in prepared.iter_mut().zip(lights) {
-            *p = prepare(l, viewer);
-        }
-        let v_defined = match viewer {
-            Viewer::Infinite(v) => v != Vec3::ZERO,
-            Viewer::Local(_) => true,
-        };
-        Scene {
-            lights,
-            prepared,
-            viewer,
-            ambient: material.emission() + lighting.ambient() * material.ambient(),
-            diffuse: material.diffuse(),
-            specular: material.specular(),
-            specular_on: material.specular() != Rgb::BLACK && v_defined,
-            phong: material.lobe() == crate::Lobe::Phong,
-            uniform: matches!(viewer, Viewer::Infinite(_))
-                && lights.len() <= PREPARED
-                && lights.iter().all(|l| matches!(l.source(), Source::Directional { .. })),
-        }
-    }
-
-    /// Point lights and a local viewer read positions.
-    pub(super) fn needs_positions(&self) -> bool {
-        matches!(self.viewer, Viewer::Local(_))
-            || self.lights.iter().any(|l| matches!(l.source(), Source::Point { .. }))
-    }
-}
 
 /// `(‖v‖, v/‖v‖)` exactly as the scalar path (`length_and_unit`): direct when `‖v‖²` is a
 /// normal finite number, else rescaled by the largest component; `(0, 0)` for zero.
@@ -220,38 +121,48 @@ fn fix_normals(raw: &[Lanes; 3], n: &mut [Lanes; 3]) {
     }
 }
 
-/// Per-block accumulators: diffuse and specular sums per channel.
+/// Per-block accumulators: the lights' ambient, diffuse and specular sums per channel.
 struct Sums {
+    ambient: [Lanes; 3],
     diffuse: [Lanes; 3],
     specular: [Lanes; 3],
 }
 
-/// Adds one light whose `N·L`, energy `e = colour·factor` and lobe base (per lane) are
-/// known: the gate, the diffuse term and the kernel. `spec` masks the highlight (the gate,
-/// and no highlight where `V` is undefined).
+/// Adds one light whose `N·L`, factor (attenuation × spot) and lobe base (per lane) are
+/// known, with weights `w`: the ambient part, the gate, the diffuse term and the kernel.
+/// `lit` is the gate, `spec` masks the highlight (the gate, and no highlight where `V` is
+/// undefined).
 #[inline(always)]
 #[allow(clippy::too_many_arguments, reason = "one inlined step of the block loop; the arguments are its registers")]
 fn add_light<K: PowerKernel, const FMA: bool>(
-    specular_on: bool,
+    scene: &Scene<'_>,
     kernel: &K,
     sums: &mut Sums,
     ndl: &Lanes,
-    e: &[Lanes; 3],
+    factor: &Lanes,
+    w: &Weights,
     lit: &[bool; LANES],
     spec: &[bool; LANES],
     base: &mut Lanes,
 ) {
-    for c in 0..3 {
+    if scene.light_ambient {
+        for (c, wa) in [w.ambient.r, w.ambient.g, w.ambient.b].into_iter().enumerate() {
+            for i in 0..LANES {
+                sums.ambient[c][i] += wa * factor[i];
+            }
+        }
+    }
+    for (c, wd) in [w.diffuse.r, w.diffuse.g, w.diffuse.b].into_iter().enumerate() {
         for i in 0..LANES {
-            let d = sums.diffuse[c][i] + e[c][i] * ndl[i].clamp(0.0, 1.0);
+            let d = sums.diffuse[c][i] + wd * factor[i] * ndl[i].clamp(0.0, 1.0);
             sums.diffuse[c][i] = if lit[i] { d } else { sums.diffuse[c][i] };
         }
     }
-    if specular_on {
+    if scene.specular_on {
         kernel.pow_block::<FMA>(base);
-        for c in 0..3 {
+        for (c, ws) in [w.specular.r, w.specular.g, w.specular.b].into_iter().enumerate() {
             for i in 0..LANES {
-                let s = sums.specular[c][i] + e[c][i] * base[i];
+                let s = sums.specular[c][i] + ws * factor[i] * base[i];
                 sums.specular[c][i] = if spec[i] { s } else { sums.specular[c][i] };
             }
         }
@@ -309,7 +220,7 @@ fn block<K: PowerKernel, const FMA: bool>(
     out: &mut [Lanes; 3],
 ) {
     let zero = [[0.0; LANES]; 3];
-    let mut sums = Sums { diffuse: zero, specular: zero };
+    let mut sums = Sums { ambient: zero, diffuse: zero, specular: zero };
     // V per lane for a local viewer (zero where undefined: no highlight there).
     let local_v = match (scene.viewer, p) {
         (Viewer::Local(eye), Some(p)) => {
@@ -332,24 +243,21 @@ fn block<K: PowerKernel, const FMA: bool>(
         let prep = match scene.prepared.get(idx) {
             Some(p) => p,
             None => {
-                extra = prepare(light, scene.viewer);
+                extra = prepare(light, scene.viewer, &scene.material);
                 &extra
             }
         };
         let mut ndl = [0.0; LANES];
         let mut lit = [false; LANES];
         let mut base = [0.0; LANES];
-        let mut e = [[0.0; LANES]; 3];
-        match *prep {
+        let mut factor = [1.0; LANES];
+        let w = match *prep {
             Prepared::Off => continue,
-            Prepared::Directional { l, e: el, half } => {
+            Prepared::Directional { l, w, half } => {
                 for i in 0..LANES {
                     ndl[i] = n[0][i] * l.x + n[1][i] * l.y + n[2][i] * l.z;
                     // Not `ndl > 0`: a NaN N·L must pass the gate to show in the result.
                     lit[i] = ndl[i] > 0.0 || ndl[i].is_nan();
-                }
-                for i in 0..LANES {
-                    (e[0][i], e[1][i], e[2][i]) = (el.r, el.g, el.b);
                 }
                 if scene.specular_on {
                     let l_lanes = [[l.x; LANES], [l.y; LANES], [l.z; LANES]];
@@ -362,8 +270,9 @@ fn block<K: PowerKernel, const FMA: bool>(
                         (_, v) => lobe_base(scene.phong, n, &l_lanes, &ndl, v.as_ref(), v_uniform, &mut base),
                     }
                 }
+                w
             }
-            Prepared::Point { at, color, attenuation, spot } => {
+            Prepared::Point { at, w, attenuation, spot } => {
                 let Some(p) = p else { continue };
                 let mut d = [[0.0; LANES]; 3];
                 for i in 0..LANES {
@@ -372,7 +281,6 @@ fn block<K: PowerKernel, const FMA: bool>(
                     d[2][i] = at.z - p[2][i];
                 }
                 let (dist, l) = unit_lanes(&d);
-                let mut factor = [0.0; LANES];
                 for i in 0..LANES {
                     factor[i] =
                         1.0 / (attenuation.constant + dist[i] * (attenuation.linear + dist[i] * attenuation.quadratic));
@@ -385,15 +293,13 @@ fn block<K: PowerKernel, const FMA: bool>(
                 for i in 0..LANES {
                     ndl[i] = n[0][i] * l[0][i] + n[1][i] * l[1][i] + n[2][i] * l[2][i];
                     lit[i] = (ndl[i] > 0.0 || ndl[i].is_nan()) && factor[i] != 0.0;
-                    e[0][i] = color.r * factor[i];
-                    e[1][i] = color.g * factor[i];
-                    e[2][i] = color.b * factor[i];
                 }
                 if scene.specular_on {
                     lobe_base(scene.phong, n, &l, &ndl, local_v.as_ref(), v_uniform, &mut base);
                 }
+                w
             }
-        }
+        };
         let mut spec = lit;
         if let Some(v) = &local_v {
             // No highlight where V is undefined (the sample is at the eye).
@@ -401,13 +307,13 @@ fn block<K: PowerKernel, const FMA: bool>(
                 spec[i] = lit[i] && !(v[0][i] == 0.0 && v[1][i] == 0.0 && v[2][i] == 0.0);
             }
         }
-        add_light::<K, FMA>(scene.specular_on, kernel, &mut sums, &ndl, &e, &lit, &spec, &mut base);
+        add_light::<K, FMA>(scene, kernel, &mut sums, &ndl, &factor, &w, &lit, &spec, &mut base);
     }
-    let (a, kd, ks) = (scene.ambient, scene.diffuse, scene.specular);
-    for i in 0..LANES {
-        out[0][i] = a.r + sums.diffuse[0][i] * kd.r + sums.specular[0][i] * ks.r;
-        out[1][i] = a.g + sums.diffuse[1][i] * kd.g + sums.specular[1][i] * ks.g;
-        out[2][i] = a.b + sums.diffuse[2][i] * kd.b + sums.specular[2][i] * ks.b;
+    let a = [scene.ambient.r, scene.ambient.g, scene.ambient.b];
+    for c in 0..3 {
+        for i in 0..LANES {
+            out[c][i] = a[c] + sums.ambient[c][i] + sums.diffuse[c][i] + sums.specular[c][i];
+        }
     }
 }
 
@@ -427,7 +333,8 @@ fn block_uniform<K: PowerKernel, const FMA: bool>(scene: &Scene<'_>, kernel: &K,
         Viewer::Local(_) => Vec3::ZERO,
     };
     for prep in &scene.prepared[..scene.lights.len()] {
-        let Prepared::Directional { l, e, half } = *prep else { continue };
+        let Prepared::Directional { l, w, half } = *prep else { continue };
+        let (ed, es) = (w.diffuse, w.specular);
         let (s, inv) = half.unwrap_or((Vec3::ZERO, 0.0));
         let mut ndl = [0.0; LANES];
         let mut base = [0.0; LANES];
@@ -449,26 +356,26 @@ fn block_uniform<K: PowerKernel, const FMA: bool>(scene: &Scene<'_>, kernel: &K,
             // No select needed: clamp(N·L) is 0 on the unlit side (adding 0 changes
             // nothing) and NaN for a NaN N·L, which must show in the result.
             let d = ndl[i].clamp(0.0, 1.0);
-            dr[i] = mad::<FMA>(e.r, d, dr[i]);
-            dg[i] = mad::<FMA>(e.g, d, dg[i]);
-            db[i] = mad::<FMA>(e.b, d, db[i]);
+            dr[i] = mad::<FMA>(ed.r, d, dr[i]);
+            dg[i] = mad::<FMA>(ed.g, d, dg[i]);
+            db[i] = mad::<FMA>(ed.b, d, db[i]);
         }
         if scene.specular_on {
             kernel.pow_block::<FMA>(&mut base);
             for i in 0..LANES {
                 // The gate: no highlight where N·L ≤ 0 (a NaN N·L passes).
                 let p = if ndl[i] <= 0.0 { 0.0 } else { base[i] };
-                sr[i] = mad::<FMA>(e.r, p, sr[i]);
-                sg[i] = mad::<FMA>(e.g, p, sg[i]);
-                sb[i] = mad::<FMA>(e.b, p, sb[i]);
+                sr[i] = mad::<FMA>(es.r, p, sr[i]);
+                sg[i] = mad::<FMA>(es.g, p, sg[i]);
+                sb[i] = mad::<FMA>(es.b, p, sb[i]);
             }
         }
     }
-    let (a, kd, ks) = (scene.ambient, scene.diffuse, scene.specular);
+    let a = scene.ambient;
     for i in 0..LANES {
-        out[0][i] = a.r + dr[i] * kd.r + sr[i] * ks.r;
-        out[1][i] = a.g + dg[i] * kd.g + sg[i] * ks.g;
-        out[2][i] = a.b + db[i] * kd.b + sb[i] * ks.b;
+        out[0][i] = a.r + dr[i] + sr[i];
+        out[1][i] = a.g + dg[i] + sg[i];
+        out[2][i] = a.b + db[i] + sb[i];
     }
 }
 

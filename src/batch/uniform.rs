@@ -38,7 +38,8 @@
 use glam::Vec3;
 
 use super::isa::Isa;
-use super::simd::{Prepared, Scene, TINY, blocks};
+use super::scene::{Prepared, Scene, TINY};
+use super::simd::blocks;
 use super::{Soa3, SoaRgbMut};
 use crate::Viewer;
 use crate::power::{PowerKernel, Shape};
@@ -65,9 +66,9 @@ struct Dir {
     h: [f32; 3],
     /// `L·V`, for Phong's `R·V`.
     lv: f32,
-    /// `kd ⊙ colour · spot factor`: the diffuse term's weight per channel.
+    /// `wd · spot factor`: the diffuse term's weight per channel.
     ed: [f32; 3],
-    /// `ks ⊙ colour · spot factor`: the highlight's weight per channel.
+    /// `ws · spot factor`: the highlight's weight per channel.
     es: [f32; 3],
 }
 
@@ -296,9 +297,9 @@ fn run<I: Isa, const U: usize, K: PowerKernel, const P: u8>(
     let mut dirs = [OFF; 16];
     let mut count = 0;
     for p in scene.prepared.iter().take(scene.lights.len()) {
-        if let Prepared::Directional { l, e, half } = *p {
+        if let Prepared::Directional { l, w, half } = *p {
             let (s, inv) = half.unwrap_or((Vec3::ZERO, 0.0));
-            let (ed, es) = (scene.diffuse * e, scene.specular * e);
+            let (ed, es) = (w.diffuse, w.specular);
             dirs[count] =
                 Dir { l: l.into(), h: (s * inv).into(), lv: l.dot(v), ed: [ed.r, ed.g, ed.b], es: [es.r, es.g, es.b] };
             count += 1;
