@@ -24,7 +24,7 @@ use std::time::Duration;
 
 fn run(scene: &Lighting<'_>, m: &Material, k: &Kernel, n: &[Vec<f32>; 3], out: &mut [Vec<f32>; 3]) {
     let [r, g, b] = out;
-    shade_kernel(scene, m, k, Soa3 { x: &n[0], y: &n[1], z: &n[2] }, None, SoaRgbMut { r, g, b }).unwrap();
+    shade_kernel(scene, m, k, Soa3 { x: &n[0], y: &n[1], z: &n[2] }.into(), SoaRgbMut { r, g, b }).unwrap();
 }
 
 fn tile(c: &mut Criterion) {
@@ -78,7 +78,7 @@ fn tile(c: &mut Criterion) {
                     let [r, gr, bl] = &mut out;
                     let n = black_box(&n);
                     let o = SoaRgbMut { r, g: gr, b: bl };
-                    shade_on(which, &scene, &m, &k, Soa3 { x: &n[0], y: &n[1], z: &n[2] }, None, o).unwrap()
+                    shade_on(which, &scene, &m, &k, Soa3 { x: &n[0], y: &n[1], z: &n[2] }.into(), o).unwrap()
                 })
             });
         }

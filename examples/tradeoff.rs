@@ -371,8 +371,7 @@ fn batch_run<'a>(
                 &scene,
                 m,
                 &k,
-                Soa3 { x: &n[0], y: &n[1], z: &n[2] },
-                None,
+                Soa3 { x: &n[0], y: &n[1], z: &n[2] }.into(),
                 SoaRgbMut { r, g, b },
             )
             .unwrap();
@@ -425,8 +424,7 @@ fn stream_table(opts: &Opts) -> std::io::Result<()> {
                     &scene,
                     &m,
                     &k,
-                    Soa3 { x: &n[0], y: &n[1], z: &n[2] },
-                    None,
+                    Soa3 { x: &n[0], y: &n[1], z: &n[2] }.into(),
                     SoaRgbMut { r, g, b },
                 )
                 .unwrap();

@@ -9,7 +9,7 @@
 //! `docs/stability.md` ("Bad input") lists what each test pins.
 
 use glam::Vec3;
-use phong::batch::{self, BatchError, Soa3, SoaRgbMut};
+use phong::batch::{self, BatchError, Samples, Soa3, SoaRgbMut};
 use phong::power::{
     Exact, Integer, IntegerWide, Kernel, PolyFast, PolyFine, PolyWide, PowerKernel, Precision, Schlick,
     SphericalGaussian, Table,
@@ -644,10 +644,11 @@ proptest! {
         let sentinel = -7.0f32;
         let (mut r, mut g, mut bl) = (vec![sentinel; a], vec![sentinel; a], vec![sentinel; a]);
         let k = Exact::new(m.shininess());
-        let res = batch::shade(&scene, &m, &k, normals, positions, SoaRgbMut { r: &mut r, g: &mut g, b: &mut bl });
+        let samples = Samples { positions, ..Samples::new(normals) };
+        let res = batch::shade(&scene, &m, &k, samples, SoaRgbMut { r: &mut r, g: &mut g, b: &mut bl });
         let needs = point || local;
         if a != b || a != c {
-            prop_assert_eq!(res, Err(BatchError::LengthMismatch));
+            prop_assert!(matches!(res, Err(BatchError::LengthMismatch { .. })), "{res:?}");
         } else if needs && !give_positions {
             prop_assert_eq!(res, Err(BatchError::PositionsRequired));
         } else {
@@ -659,10 +660,10 @@ proptest! {
         }
         // The other two entry points, on the same inputs.
         let (mut r, mut g, mut bl) = (vec![0.0; a], vec![0.0; a], vec![0.0; a]);
-        let r2 = batch::shade_at(&scene, &m, Precision::Srgb8, normals, positions, SoaRgbMut { r: &mut r, g: &mut g, b: &mut bl });
+        let r2 = batch::shade_at(&scene, &m, Precision::Srgb8, samples, SoaRgbMut { r: &mut r, g: &mut g, b: &mut bl });
         prop_assert_eq!(r2.is_ok(), res.is_ok());
         for kernel in kernels(m.shininess()) {
-            let r3 = batch::shade_kernel(&scene, &m, &kernel, normals, positions, SoaRgbMut { r: &mut r, g: &mut g, b: &mut bl });
+            let r3 = batch::shade_kernel(&scene, &m, &kernel, samples, SoaRgbMut { r: &mut r, g: &mut g, b: &mut bl });
             prop_assert_eq!(r3.is_ok(), res.is_ok());
         }
     }
@@ -674,9 +675,11 @@ proptest! {
         let scene = Lighting::new(Rgb::splat(0.1), &[], Viewer::OPENGL_DEFAULT);
         let z = vec![1.0f32; n];
         let (mut r, mut g, mut b) = (vec![0.0; n + dr], vec![0.0; n + dg], vec![0.0; n]);
-        let res = batch::shade(&scene, &Material::OPENGL_DEFAULT, &Exact::new(1.0), Soa3 { x: &z, y: &z, z: &z }, None,
+        let res = batch::shade(&scene, &Material::OPENGL_DEFAULT, &Exact::new(1.0), Soa3 { x: &z, y: &z, z: &z }.into(),
             SoaRgbMut { r: &mut r, g: &mut g, b: &mut b });
-        prop_assert_eq!(res, Err(BatchError::LengthMismatch));
+        let slice = if dr != 0 { "out.r" } else { "out.g" };
+        let found = if dr != 0 { n + dr } else { n + dg };
+        prop_assert_eq!(res, Err(BatchError::LengthMismatch { slice, expected: n, found }));
     }
 }
 

@@ -5,7 +5,7 @@
 //! normals, lengths that are not multiples of the 16-lane block.
 
 use glam::Vec3;
-use phong::batch::{BatchError, Loop, Soa3, SoaRgbMut, shade, shade_at, shade_on};
+use phong::batch::{BatchError, Loop, Samples, Soa3, SoaRgb, SoaRgbMut, shade, shade_at, shade_on};
 use phong::power::{Kernel, PowerKernel, Precision};
 use phong::{Light, Lighting, Lobe, Material, Rgb, Viewer};
 
@@ -65,6 +65,10 @@ fn soa(v: &[Vec<f32>; 3]) -> Soa3<'_> {
     Soa3 { x: &v[0], y: &v[1], z: &v[2] }
 }
 
+fn soa_rgb(v: &[Vec<f32>; 3]) -> SoaRgb<'_> {
+    SoaRgb { r: &v[0], g: &v[1], b: &v[2] }
+}
+
 fn check(c: &Case, k: &Kernel) {
     check_on(c, k, Loop::Auto);
 }
@@ -72,42 +76,75 @@ fn check(c: &Case, k: &Kernel) {
 /// `check` on a chosen loop; `false` if that loop is not available here (then nothing is
 /// checked beyond what `Loop::Auto` covers).
 fn check_on(c: &Case, k: &Kernel, which: Loop) -> bool {
+    check_albedo(c, k, which, None, None)
+}
+
+/// `check_on` with per-sample albedo: sample `i` must be
+/// `parts.ambient + A_d[i] ⊙ parts.diffuse + A_s[i] ⊙ parts.specular` with `parts` from
+/// `shade_parts_with` (albedo 1 where not given).
+fn check_albedo(c: &Case, k: &Kernel, which: Loop, ad: Option<&[Vec<f32>; 3]>, asp: Option<&[Vec<f32>; 3]>) -> bool {
     let len = c.normals[0].len();
     let scene = Lighting::new(Rgb::splat(0.2), &c.lights, c.viewer);
     let (mut r, mut g, mut b) = (vec![0.0; len], vec![0.0; len], vec![0.0; len]);
-    let ran = shade_on(
-        which,
-        &scene,
-        &c.material,
-        k,
-        soa(&c.normals),
-        Some(soa(&c.positions)),
-        SoaRgbMut { r: &mut r, g: &mut g, b: &mut b },
-    )
-    .unwrap();
+    let samples = Samples {
+        diffuse: ad.map(soa_rgb),
+        specular: asp.map(soa_rgb),
+        ..Samples::new(soa(&c.normals)).with_positions(soa(&c.positions))
+    };
+    let ran = shade_on(which, &scene, &c.material, k, samples, SoaRgbMut { r: &mut r, g: &mut g, b: &mut b }).unwrap();
     // Energy scale of the highlight: ks·Σ|colour| (factors ≤ 1 here).
     let scale: f32 = c.lights.iter().map(|l| l.color().max_channel()).sum::<f32>() * 0.5 + 1.0;
     let n = k.exponent();
     let kernel_err = k.error_bound().map_or(0.0, |e| e.relative);
     // Kernel error (FMA or not, on either side) + the base's few-ulp difference times n.
     let tol = scale * (2.0 * kernel_err + (n + 1.0) * 2f32.powi(-20)) + 1e-6;
+    let at = |v: Option<&[Vec<f32>; 3]>, i: usize| v.map_or(Rgb::WHITE, |v| Rgb::new(v[0][i], v[1][i], v[2][i]));
     for i in 0..len {
         let nn = Vec3::new(c.normals[0][i], c.normals[1][i], c.normals[2][i]);
         let p = Vec3::new(c.positions[0][i], c.positions[1][i], c.positions[2][i]);
-        let want = scene.shade_with(k, &c.material, p, nn.normalize());
+        let parts = scene.shade_parts_with(k, &c.material, p, nn.normalize());
+        let want = parts.ambient + parts.diffuse * at(ad, i) + parts.specular * at(asp, i);
         let got = Rgb::new(r[i], g[i], b[i]);
         let d = (got - want).abs().max_channel();
         assert!(
             d <= tol,
-            "{} n = {n}, {which:?} loop, sample {i}: normal {nn:?}, position {p:?}, lights {:?}, viewer {:?}, lobe {:?}: \
-             batch {got:?}, scalar {want:?}, |diff| {d:e} > {tol:e}",
+            "{} n = {n}, {which:?} loop, sample {i}: normal {nn:?}, position {p:?}, lights {:?}, viewer {:?}, lobe {:?}, \
+             albedo {:?} / {:?}: batch {got:?}, scalar {want:?}, |diff| {d:e} > {tol:e}",
             k.name(),
             c.lights,
             c.viewer,
-            c.material.lobe()
+            c.material.lobe(),
+            at(ad, i),
+            at(asp, i),
         );
     }
     ran
+}
+
+/// Per-sample diffuse and specular albedo (either, both), on every loop, uniform and local
+/// scenes: the albedo multiplies each sample's diffuse and specular parts.
+#[test]
+fn per_sample_albedo_multiplies_the_parts() {
+    let mut rng = Rng(0x00a1_bed0);
+    for (n_lights, len, local) in [(1, 37, false), (3, 64, false), (2, 45, true), (5, 100, true)] {
+        for lobe in [Lobe::BlinnPhong, Lobe::Phong] {
+            let mut c = case(&mut rng, n_lights, lobe, local, 50.0, len);
+            if !local {
+                c.lights = (0..n_lights)
+                    .map(|_| Light::directional(rng.vec(), Rgb::new(rng.next(), rng.next(), 1.0)))
+                    .collect();
+            }
+            let mut map = || [0, 1, 2].map(|_| (0..len).map(|_| rng.next()).collect::<Vec<f32>>());
+            let (ad, asp) = (map(), map());
+            for k in Kernel::every(50.0) {
+                for which in [Loop::Auto, Loop::Avx2, Loop::Portable] {
+                    check_albedo(&c, &k, which, Some(&ad), None);
+                    check_albedo(&c, &k, which, None, Some(&asp));
+                    check_albedo(&c, &k, which, Some(&ad), Some(&asp));
+                }
+            }
+        }
+    }
 }
 
 #[test]
@@ -193,7 +230,7 @@ fn uniform_scenes_odd_normals_inside_blocks() {
         let (mut r, mut g, mut b) = (vec![0.0; len], vec![0.0; len], vec![0.0; len]);
         let k = p.kernel(m.shininess());
         let out = SoaRgbMut { r: &mut r, g: &mut g, b: &mut b };
-        shade_on(which, &scene, &m, &k, Soa3 { x: &x, y: &y, z: &z }, None, out).unwrap();
+        shade_on(which, &scene, &m, &k, Soa3 { x: &x, y: &y, z: &z }.into(), out).unwrap();
         assert_eq!(r[3], 0.25, "{p:?} {which:?}: zero normal gave {}", r[3]);
         assert!(r[40].is_nan() && g[40].is_nan() && b[40].is_nan(), "{p:?} {which:?}: NaN normal gave {}", r[40]);
         let want = scene.shade_with(&k, &m, Vec3::ZERO, Vec3::new(1.0, 0.0, 3.0).normalize());
@@ -226,7 +263,7 @@ fn long_slices_at_every_output_alignment() {
         for off in 0..16 {
             let (mut r, mut g, mut b) = (vec![0.0; len + 16], vec![0.0; len + 16], vec![0.0; len + 16]);
             let out = SoaRgbMut { r: &mut r[off..off + len], g: &mut g[off..off + len], b: &mut b[off..off + len] };
-            shade_on(which, &scene, &c.material, &k, soa(&c.normals), None, out).unwrap();
+            shade_on(which, &scene, &c.material, &k, soa(&c.normals).into(), out).unwrap();
             let bits: Vec<[u32; 3]> =
                 (off..off + len).map(|i| [r[i].to_bits(), g[i].to_bits(), b[i].to_bits()]).collect();
             match &first {
@@ -262,8 +299,7 @@ fn edge_samples_zero_nan_and_mirror() {
         &scene,
         &m,
         Precision::F16,
-        Soa3 { x: &x, y: &y, z: &z },
-        None,
+        Soa3 { x: &x, y: &y, z: &z }.into(),
         SoaRgbMut { r: &mut r, g: &mut g, b: &mut b },
     )
     .unwrap();
@@ -281,14 +317,23 @@ fn refusals_write_nothing() {
     let lights = [Light::point(Vec3::Z, Rgb::WHITE)];
     let scene = Lighting::new(Rgb::BLACK, &lights, Viewer::OPENGL_DEFAULT);
     let m = Material::OPENGL_DEFAULT;
-    let k = Kernel::every(1.0).next().unwrap();
+    let k = Kernel::every(m.shininess()).next().unwrap();
     let one = [1.0];
     let (mut r, mut g, mut b) = ([7.0], [7.0], [7.0]);
     let n = Soa3 { x: &one, y: &one, z: &one };
-    let e = shade(&scene, &m, &k, n, None, SoaRgbMut { r: &mut r, g: &mut g, b: &mut b });
+    let e = shade(&scene, &m, &k, n.into(), SoaRgbMut { r: &mut r, g: &mut g, b: &mut b });
     assert_eq!(e, Err(BatchError::PositionsRequired));
     let short = Soa3 { x: &one, y: &[], z: &one };
-    let e = shade(&scene, &m, &k, short, Some(n), SoaRgbMut { r: &mut r, g: &mut g, b: &mut b });
-    assert_eq!(e, Err(BatchError::LengthMismatch));
+    let e = shade(&scene, &m, &k, Samples::new(short).with_positions(n), SoaRgbMut { r: &mut r, g: &mut g, b: &mut b });
+    assert_eq!(e, Err(BatchError::LengthMismatch { slice: "normals.y", expected: 1, found: 0 }));
+    // A kernel built for another exponent than the material's is refused, not used.
+    let e = shade(
+        &scene,
+        &m,
+        &phong::power::Exact::new(7.0),
+        Samples::new(n).with_positions(n),
+        SoaRgbMut { r: &mut r, g: &mut g, b: &mut b },
+    );
+    assert_eq!(e, Err(BatchError::ExponentMismatch { kernel: 7.0, shininess: m.shininess() }));
     assert_eq!(r, [7.0]);
 }

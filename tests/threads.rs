@@ -4,7 +4,7 @@
 //! any size, odd lengths, lengths below one 16-lane block).
 
 use glam::Vec3;
-use phong::batch::{self, BatchError, Soa3, SoaRgbMut};
+use phong::batch::{self, BatchError, Samples, Soa3, SoaRgbMut};
 use phong::power::{
     ErrorBound, Exact, Integer, IntegerWide, Kernel, PolyFast, PolyFine, PolyWide, Precision, Schlick,
     SphericalGaussian, Table,
@@ -132,7 +132,8 @@ fn batch_bits(
     let p = Soa3 { x: &s[3][lo..hi], y: &s[4][lo..hi], z: &s[5][lo..hi] };
     let len = hi - lo;
     let (mut r, mut g, mut b) = (vec![0.0; len], vec![0.0; len], vec![0.0; len]);
-    batch::shade_kernel(scene, m, k, n, Some(p), SoaRgbMut { r: &mut r, g: &mut g, b: &mut b }).unwrap();
+    batch::shade_kernel(scene, m, k, Samples::new(n).with_positions(p), SoaRgbMut { r: &mut r, g: &mut g, b: &mut b })
+        .unwrap();
     (0..len).map(|i| [r[i].to_bits(), g[i].to_bits(), b[i].to_bits()]).collect()
 }
 
@@ -267,11 +268,11 @@ fn length_mismatch_is_an_error_not_a_panic() {
         &scene,
         &Material::OPENGL_DEFAULT,
         &Exact::new(1.0),
-        Soa3 { x: &z, y: &z[..4], z: &z },
-        None,
+        Soa3 { x: &z, y: &z[..4], z: &z }.into(),
         SoaRgbMut { r: &mut r, g: &mut g, b: &mut b },
     );
-    assert_eq!(res, Err(BatchError::LengthMismatch));
+    let want = BatchError::LengthMismatch { slice: "normals.y", expected: 5, found: 4 };
+    assert_eq!(res, Err(want));
     assert_eq!((r, g, b), ([9.0; 5], [9.0; 5], [9.0; 5]));
-    assert_eq!(BatchError::LengthMismatch.to_string(), "batch slices differ in length");
+    assert_eq!(want.to_string(), "batch slice normals.y has 4 samples, the normals have 5");
 }

@@ -14,7 +14,7 @@
 use arbitrary::{Result, Unstructured};
 use glam::Vec3;
 use libfuzzer_sys::fuzz_target;
-use phong::batch::{self, BatchError, Soa3, SoaRgbMut};
+use phong::batch::{self, BatchError, Samples, Soa3, SoaRgbMut};
 use phong::power::{Kernel, PowerKernel, Precision};
 use phong::reflection::{ambient, blinn_phong, lambert, phong};
 use phong::shading::{Flat, Gouraud, PhongShading, Scheme, Triangle};
@@ -237,13 +237,15 @@ fn batches(u: &mut Unstructured<'_>) -> Result<()> {
     let positions = (mismatch != 2).then_some(Soa3 { x: px, y: py, z: pz });
     let out_len = len + usize::from(mismatch == 3);
     let (mut r, mut g, mut b) = (vec![-1.0; out_len], vec![-1.0; out_len], vec![-1.0; out_len]);
-    let res = batch::shade_kernel(&scene, &m, &k, normals, positions, SoaRgbMut { r: &mut r, g: &mut g, b: &mut b });
+    let samples = Samples { positions, ..Samples::new(normals) };
+    let res = batch::shade_kernel(&scene, &m, &k, samples, SoaRgbMut { r: &mut r, g: &mut g, b: &mut b });
     match res {
-        Err(BatchError::LengthMismatch) => {
+        Err(BatchError::LengthMismatch { .. }) => {
             assert!(mismatch == 1 || mismatch == 3);
             assert!(r.iter().chain(&g).chain(&b).all(|x| *x == -1.0), "written despite an error");
         }
         Err(BatchError::PositionsRequired) => assert!(positions.is_none()),
+        Err(e @ BatchError::ExponentMismatch { .. }) => panic!("the kernel was built for the material: {e}"),
         Ok(()) => {
             assert!(mismatch == 0 || mismatch == 2);
             // The same samples in two pieces: the same bits.
@@ -251,7 +253,7 @@ fn batches(u: &mut Unstructured<'_>) -> Result<()> {
                 let n = Soa3 { x: &nx[lo..hi], y: &ny[lo..hi], z: &nz[lo..hi] };
                 let p = positions.map(|p| Soa3 { x: &p.x[lo..hi], y: &p.y[lo..hi], z: &p.z[lo..hi] });
                 let (mut r, mut g, mut b) = (vec![0.0; hi - lo], vec![0.0; hi - lo], vec![0.0; hi - lo]);
-                batch::shade_kernel(&scene, &m, &k, n, p, SoaRgbMut { r: &mut r, g: &mut g, b: &mut b }).unwrap();
+                batch::shade_kernel(&scene, &m, &k, Samples { positions: p, ..Samples::new(n) }, SoaRgbMut { r: &mut r, g: &mut g, b: &mut b }).unwrap();
                 (r, g, b)
             };
             let (a, c) = (piece(0, split), piece(split, len));

@@ -134,36 +134,206 @@ impl SoaRgbMut<'_> {
     }
 }
 
+/// Three `f32` slices holding per-sample linear RGB colours (structure of arrays), e.g. a
+/// texture's albedo looked up per sample. All three must have the same length.
+///
+/// ```
+/// use phong::batch::SoaRgb;
+/// let (r, g, b) = ([1.0_f32; 3], [0.5_f32; 3], [0.25_f32; 3]);
+/// assert_eq!(SoaRgb { r: &r, g: &g, b: &b }.len(), Some(3));
+/// ```
+#[derive(Clone, Copy, Debug)]
+pub struct SoaRgb<'a> {
+    /// Red channel.
+    pub r: &'a [f32],
+    /// Green channel.
+    pub g: &'a [f32],
+    /// Blue channel.
+    pub b: &'a [f32],
+}
+
+impl SoaRgb<'_> {
+    /// The common length of the three slices, or `None` if they differ.
+    ///
+    /// ```
+    /// use phong::batch::SoaRgb;
+    /// assert_eq!(SoaRgb { r: &[1.0], g: &[1.0], b: &[] }.len(), None);
+    /// ```
+    #[must_use]
+    pub fn len(&self) -> Option<usize> {
+        let n = self.r.len();
+        (self.g.len() == n && self.b.len() == n).then_some(n)
+    }
+
+    /// Whether the slices are all empty.
+    ///
+    /// ```
+    /// assert!(phong::batch::SoaRgb { r: &[], g: &[], b: &[] }.is_empty());
+    /// ```
+    #[must_use]
+    pub fn is_empty(&self) -> bool {
+        self.len() == Some(0)
+    }
+}
+
+/// What a batch call shades: per sample a normal and, where needed, a position, and
+/// optionally per-sample colours that multiply the material's reflectances.
+///
+/// - `normals`: not necessarily unit (normalised here; a zero normal is unlit).
+/// - `positions`: needed by point lights and a [`Viewer::Local`](crate::Viewer).
+/// - `diffuse`: per-sample albedo `A_d ≥ 0`, multiplying `kd` (a texture's colour).
+/// - `specular`: per-sample `A_s ≥ 0`, multiplying `ks` (a specular map).
+///
+/// With albedo, sample `i` is `ambient + A_d[i] ⊙ diffuse + A_s[i] ⊙ specular`, where
+/// `ambient`, `diffuse` and `specular` are the parts of
+/// [`Lighting::shade_parts_with`](crate::Lighting::shade_parts_with) for that sample: the
+/// albedo multiplies the lit terms only, not `ke + Ia ⊙ ka` (give a material whose `ka` is 0
+/// and add a textured ambient yourself if you need one).
+///
+/// ```
+/// use phong::batch::{Samples, Soa3, SoaRgb};
+/// let (x, y, z) = ([0.0_f32; 2], [0.0_f32; 2], [1.0_f32; 2]);
+/// let (r, g, b) = ([1.0_f32; 2], [0.5_f32; 2], [0.0_f32; 2]);
+/// let s = Samples::new(Soa3 { x: &x, y: &y, z: &z }).with_diffuse(SoaRgb { r: &r, g: &g, b: &b });
+/// assert!(s.positions.is_none() && s.diffuse.is_some() && s.specular.is_none());
+/// ```
+#[derive(Clone, Copy, Debug)]
+pub struct Samples<'a> {
+    /// The normals.
+    pub normals: Soa3<'a>,
+    /// The positions, if any.
+    pub positions: Option<Soa3<'a>>,
+    /// Per-sample diffuse albedo (multiplies `kd`), if any.
+    pub diffuse: Option<SoaRgb<'a>>,
+    /// Per-sample specular colour (multiplies `ks`), if any.
+    pub specular: Option<SoaRgb<'a>>,
+}
+
+impl<'a> Samples<'a> {
+    /// Normals only: no positions, no per-sample colours.
+    ///
+    /// ```
+    /// use phong::batch::{Samples, Soa3};
+    /// let z = [1.0_f32];
+    /// assert!(Samples::new(Soa3 { x: &z, y: &z, z: &z }).positions.is_none());
+    /// ```
+    #[must_use]
+    pub fn new(normals: Soa3<'a>) -> Samples<'a> {
+        Samples { normals, positions: None, diffuse: None, specular: None }
+    }
+
+    /// With positions (for point lights and a local viewer).
+    ///
+    /// ```
+    /// use phong::batch::{Samples, Soa3};
+    /// let z = [1.0_f32];
+    /// let s = Samples::new(Soa3 { x: &z, y: &z, z: &z }).with_positions(Soa3 { x: &z, y: &z, z: &z });
+    /// assert!(s.positions.is_some());
+    /// ```
+    #[must_use]
+    pub fn with_positions(self, positions: Soa3<'a>) -> Samples<'a> {
+        Samples { positions: Some(positions), ..self }
+    }
+
+    /// With a per-sample diffuse albedo (multiplies `kd`).
+    ///
+    /// ```
+    /// use phong::batch::{Samples, Soa3, SoaRgb};
+    /// let z = [1.0_f32];
+    /// let s = Samples::new(Soa3 { x: &z, y: &z, z: &z }).with_diffuse(SoaRgb { r: &z, g: &z, b: &z });
+    /// assert!(s.diffuse.is_some());
+    /// ```
+    #[must_use]
+    pub fn with_diffuse(self, diffuse: SoaRgb<'a>) -> Samples<'a> {
+        Samples { diffuse: Some(diffuse), ..self }
+    }
+
+    /// With a per-sample specular colour (multiplies `ks`).
+    ///
+    /// ```
+    /// use phong::batch::{Samples, Soa3, SoaRgb};
+    /// let z = [1.0_f32];
+    /// let s = Samples::new(Soa3 { x: &z, y: &z, z: &z }).with_specular(SoaRgb { r: &z, g: &z, b: &z });
+    /// assert!(s.specular.is_some());
+    /// ```
+    #[must_use]
+    pub fn with_specular(self, specular: SoaRgb<'a>) -> Samples<'a> {
+        Samples { specular: Some(specular), ..self }
+    }
+
+    /// The samples `range` of every slice (lengths already checked equal).
+    fn slice(&self, range: core::ops::Range<usize>) -> Samples<'a> {
+        let v = |s: Soa3<'a>| Soa3 { x: &s.x[range.clone()], y: &s.y[range.clone()], z: &s.z[range.clone()] };
+        let c = |s: SoaRgb<'a>| SoaRgb { r: &s.r[range.clone()], g: &s.g[range.clone()], b: &s.b[range.clone()] };
+        Samples {
+            normals: v(self.normals),
+            positions: self.positions.map(v),
+            diffuse: self.diffuse.map(c),
+            specular: self.specular.map(c),
+        }
+    }
+}
+
+impl<'a> From<Soa3<'a>> for Samples<'a> {
+    /// [`Samples::new`].
+    fn from(normals: Soa3<'a>) -> Samples<'a> {
+        Samples::new(normals)
+    }
+}
+
 /// Why a batch call was refused (nothing is written then).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub enum BatchError {
-    /// The slices of the normals, positions or output differ in length.
-    LengthMismatch,
+    /// A slice's length differs from the normals' (`normals.x`'s) length.
+    LengthMismatch {
+        /// Which slice, e.g. `"positions.y"`, `"diffuse.r"` or `"out.b"`.
+        slice: &'static str,
+        /// The length of `normals.x`.
+        expected: usize,
+        /// The length of `slice`.
+        found: usize,
+    },
     /// A point light or a local viewer needs positions, and none were given.
     PositionsRequired,
+    /// The kernel was built for another exponent than the material's shininess (the batch
+    /// path never lets one silently replace the other): build it with
+    /// `K::new(material.shininess())` or [`Precision::kernel`].
+    ExponentMismatch {
+        /// The kernel's exponent ([`PowerKernel::exponent`]).
+        kernel: f32,
+        /// `material.shininess()`.
+        shininess: f32,
+    },
 }
 
 impl core::fmt::Display for BatchError {
     fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
         match self {
-            BatchError::LengthMismatch => f.write_str("batch slices differ in length"),
+            BatchError::LengthMismatch { slice, expected, found } => {
+                write!(f, "batch slice {slice} has {found} samples, the normals have {expected}")
+            }
             BatchError::PositionsRequired => f.write_str("point lights and local viewers need positions"),
+            BatchError::ExponentMismatch { kernel, shininess } => {
+                write!(f, "the kernel's exponent {kernel} is not the material's shininess {shininess}")
+            }
         }
     }
 }
 
 impl core::error::Error for BatchError {}
 
-/// Shades every sample with the power computed by `kernel` (built for the material's
-/// exponent: its exponent replaces `material.shininess()`).
+/// Shades every sample with the power computed by `kernel`, which must be built for the
+/// material's shininess.
 ///
-/// `out[i] = shade_with(kernel, material, positions[i], normals[i]/‖normals[i]‖)`, see the
-/// [module docs](self) for inputs, the agreement with the scalar path and performance.
-/// Errors (nothing written): [`BatchError::LengthMismatch`] if any slice length differs,
-/// [`BatchError::PositionsRequired`] if positions are needed and `None`.
+/// `out[i] = shade_with(kernel, material, positions[i], normals[i]/‖normals[i]‖)`, with
+/// per-sample albedo as [`Samples`] says; see the [module docs](self) for the agreement with
+/// the scalar path and performance.
+/// Errors (nothing written): [`BatchError::LengthMismatch`] if any slice's length differs
+/// from the normals', [`BatchError::PositionsRequired`] if positions are needed and `None`,
+/// [`BatchError::ExponentMismatch`] if `kernel.exponent() ≠ material.shininess()`.
 ///
 /// ```
-/// use phong::batch::{shade, Soa3, SoaRgbMut};
+/// use phong::batch::{shade, Samples, Soa3, SoaRgbMut};
 /// use phong::power::Integer;
 /// use phong::{Light, Lighting, Material, Rgb, Viewer};
 /// use glam::Vec3;
@@ -174,7 +344,8 @@ impl core::error::Error for BatchError {}
 /// let (x, y, z) = ([0.0, 0.0], [0.0, 0.0], [1.0, -2.0]);
 /// let (mut r, mut g, mut b) = ([0.0; 2], [0.0; 2], [0.0; 2]);
 /// let k = Integer::new(2.0).unwrap();
-/// shade(&scene, &m, &k, Soa3 { x: &x, y: &y, z: &z }, None, SoaRgbMut { r: &mut r, g: &mut g, b: &mut b })?;
+/// let n = Soa3 { x: &x, y: &y, z: &z };
+/// shade(&scene, &m, &k, Samples::new(n), SoaRgbMut { r: &mut r, g: &mut g, b: &mut b })?;
 /// // By hand for N = +z: 0.5·0.8 + 0.5·(3/√10)² = 0.4 + 0.45 = 0.85.
 /// assert!((r[0] - 0.85).abs() < 1e-6);
 /// assert_eq!(r[1], 0.0); // N·L < 0: unlit
@@ -184,11 +355,10 @@ pub fn shade<K: PowerKernel>(
     lighting: &Lighting<'_>,
     material: &Material,
     kernel: &K,
-    normals: Soa3<'_>,
-    positions: Option<Soa3<'_>>,
+    samples: Samples<'_>,
     out: SoaRgbMut<'_>,
 ) -> Result<(), BatchError> {
-    shade_on(Loop::Auto, lighting, material, kernel, normals, positions, out).map(|_| ())
+    shade_on(Loop::Auto, lighting, material, kernel, samples, out).map(|_| ())
 }
 
 /// Which loop the batch path runs: for benchmarks and tests that compare them on one machine
@@ -204,6 +374,35 @@ pub enum Loop {
     Avx2,
 }
 
+/// The first slice of `samples` and `out` whose length is not `normals.x`'s.
+fn check_lengths(samples: &Samples<'_>, out: &SoaRgbMut<'_>) -> Result<usize, BatchError> {
+    let expected = samples.normals.x.len();
+    let mut named: [(&'static str, Option<usize>); 14] = [
+        ("normals.y", Some(samples.normals.y.len())),
+        ("normals.z", Some(samples.normals.z.len())),
+        ("positions.x", samples.positions.map(|p| p.x.len())),
+        ("positions.y", samples.positions.map(|p| p.y.len())),
+        ("positions.z", samples.positions.map(|p| p.z.len())),
+        ("diffuse.r", samples.diffuse.map(|c| c.r.len())),
+        ("diffuse.g", samples.diffuse.map(|c| c.g.len())),
+        ("diffuse.b", samples.diffuse.map(|c| c.b.len())),
+        ("specular.r", samples.specular.map(|c| c.r.len())),
+        ("specular.g", samples.specular.map(|c| c.g.len())),
+        ("specular.b", samples.specular.map(|c| c.b.len())),
+        ("out.r", Some(out.r.len())),
+        ("out.g", Some(out.g.len())),
+        ("out.b", Some(out.b.len())),
+    ];
+    for (slice, len) in &mut named {
+        if let Some(found) = *len
+            && found != expected
+        {
+            return Err(BatchError::LengthMismatch { slice, expected, found });
+        }
+    }
+    Ok(expected)
+}
+
 /// [`shade`] on a chosen [`Loop`]; `Ok(false)` (after shading with [`Loop::Auto`]) if that
 /// loop is not available for this CPU or scene (not part of the stable API).
 #[doc(hidden)]
@@ -212,24 +411,19 @@ pub fn shade_on<K: PowerKernel>(
     lighting: &Lighting<'_>,
     material: &Material,
     kernel: &K,
-    normals: Soa3<'_>,
-    positions: Option<Soa3<'_>>,
+    samples: Samples<'_>,
     out: SoaRgbMut<'_>,
 ) -> Result<bool, BatchError> {
-    let len = normals.len().ok_or(BatchError::LengthMismatch)?;
-    if out.len() != Some(len) {
-        return Err(BatchError::LengthMismatch);
-    }
-    if let Some(p) = positions
-        && p.len() != Some(len)
-    {
-        return Err(BatchError::LengthMismatch);
-    }
+    check_lengths(&samples, &out)?;
     let scene = scene::Scene::new(lighting, material);
-    if scene.needs_positions() && positions.is_none() {
+    if scene.needs_positions() && samples.positions.is_none() {
         return Err(BatchError::PositionsRequired);
     }
-    Ok(simd::run(which, &scene, kernel, normals, positions, out))
+    // Kernels store `clamp(n, 0, f32::MAX)`; a material's shininess is already in range.
+    if kernel.exponent() != material.shininess() {
+        return Err(BatchError::ExponentMismatch { kernel: kernel.exponent(), shininess: material.shininess() });
+    }
+    Ok(simd::run(which, &scene, kernel, samples, out))
 }
 
 /// [`shade`] with the kernel chosen by the output precision: the cheapest kernel meeting
@@ -245,7 +439,7 @@ pub fn shade_on<K: PowerKernel>(
 /// let m = Material::new(Rgb::BLACK, Rgb::BLACK, Rgb::WHITE, 50.0)?;
 /// let (x, y, z) = ([0.0], [0.0], [1.0]);
 /// let (mut r, mut g, mut b) = ([0.0], [0.0], [0.0]);
-/// let k = shade_at(&scene, &m, Precision::Srgb8, Soa3 { x: &x, y: &y, z: &z }, None,
+/// let k = shade_at(&scene, &m, Precision::Srgb8, Soa3 { x: &x, y: &y, z: &z }.into(),
 ///     SoaRgbMut { r: &mut r, g: &mut g, b: &mut b })?;
 /// assert_eq!(k.name(), "integer");
 /// // H = N: 1^50 = 1, up to the batch's few-ulp 1/‖N‖ raised to the 50th power.
@@ -256,12 +450,11 @@ pub fn shade_at(
     lighting: &Lighting<'_>,
     material: &Material,
     precision: Precision,
-    normals: Soa3<'_>,
-    positions: Option<Soa3<'_>>,
+    samples: Samples<'_>,
     out: SoaRgbMut<'_>,
 ) -> Result<Kernel, BatchError> {
     let kernel = precision.kernel(material.shininess());
-    shade_kernel(lighting, material, &kernel, normals, positions, out)?;
+    shade_kernel(lighting, material, &kernel, samples, out)?;
     Ok(kernel)
 }
 
@@ -276,7 +469,7 @@ pub fn shade_at(
 /// let m = Material::new(Rgb::splat(0.5), Rgb::BLACK, Rgb::BLACK, 8.0)?;
 /// let (mut r, mut g, mut b) = ([0.0; 3], [0.0; 3], [0.0; 3]);
 /// let z = [1.0; 3];
-/// shade_kernel(&scene, &m, &Kernel::PolyFast(PolyFast::new(8.0)), Soa3 { x: &z, y: &z, z: &z }, None,
+/// shade_kernel(&scene, &m, &Kernel::PolyFast(PolyFast::new(8.0)), Soa3 { x: &z, y: &z, z: &z }.into(),
 ///     SoaRgbMut { r: &mut r, g: &mut g, b: &mut b })?;
 /// assert_eq!(g, [0.25; 3]); // ambient only: 0.5·0.5
 /// # Ok::<(), Box<dyn std::error::Error>>(())
@@ -285,19 +478,18 @@ pub fn shade_kernel(
     lighting: &Lighting<'_>,
     material: &Material,
     kernel: &Kernel,
-    normals: Soa3<'_>,
-    positions: Option<Soa3<'_>>,
+    samples: Samples<'_>,
     out: SoaRgbMut<'_>,
 ) -> Result<(), BatchError> {
     match kernel {
-        Kernel::Exact(k) => shade(lighting, material, k, normals, positions, out),
-        Kernel::IntegerWide(k) => shade(lighting, material, k, normals, positions, out),
-        Kernel::Integer(k) => shade(lighting, material, k, normals, positions, out),
-        Kernel::PolyWide(k) => shade(lighting, material, k, normals, positions, out),
-        Kernel::PolyFine(k) => shade(lighting, material, k, normals, positions, out),
-        Kernel::PolyFast(k) => shade(lighting, material, k, normals, positions, out),
-        Kernel::Table(k) => shade(lighting, material, k, normals, positions, out),
-        Kernel::Schlick(k) => shade(lighting, material, k, normals, positions, out),
-        Kernel::SphericalGaussian(k) => shade(lighting, material, k, normals, positions, out),
+        Kernel::Exact(k) => shade(lighting, material, k, samples, out),
+        Kernel::IntegerWide(k) => shade(lighting, material, k, samples, out),
+        Kernel::Integer(k) => shade(lighting, material, k, samples, out),
+        Kernel::PolyWide(k) => shade(lighting, material, k, samples, out),
+        Kernel::PolyFine(k) => shade(lighting, material, k, samples, out),
+        Kernel::PolyFast(k) => shade(lighting, material, k, samples, out),
+        Kernel::Table(k) => shade(lighting, material, k, samples, out),
+        Kernel::Schlick(k) => shade(lighting, material, k, samples, out),
+        Kernel::SphericalGaussian(k) => shade(lighting, material, k, samples, out),
     }
 }

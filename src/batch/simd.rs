@@ -15,7 +15,7 @@ use crate::power::{LANES, PowerKernel, mad};
 use glam::Vec3;
 
 use super::scene::{Prepared, Scene, TINY, Weights, prepare};
-use super::{Soa3, SoaRgbMut};
+use super::{Samples, Soa3, SoaRgb, SoaRgbMut};
 
 type Lanes = [f32; LANES];
 
@@ -128,6 +128,41 @@ struct Sums {
     specular: [Lanes; 3],
 }
 
+/// The per-sample albedo of one block, if given.
+struct Albedo {
+    diffuse: Option<[Lanes; 3]>,
+    specular: Option<[Lanes; 3]>,
+}
+
+impl Sums {
+    /// `ke + Ia ⊙ ka + Σ ambient + A_d ⊙ Σ diffuse + A_s ⊙ Σ specular` per lane.
+    #[inline(always)]
+    fn total(&mut self, scene: &Scene<'_>, albedo: &Albedo) -> [Lanes; 3] {
+        if let Some(a) = &albedo.diffuse {
+            for c in 0..3 {
+                for i in 0..LANES {
+                    self.diffuse[c][i] *= a[c][i];
+                }
+            }
+        }
+        if let Some(a) = &albedo.specular {
+            for c in 0..3 {
+                for i in 0..LANES {
+                    self.specular[c][i] *= a[c][i];
+                }
+            }
+        }
+        let a = [scene.ambient.r, scene.ambient.g, scene.ambient.b];
+        let mut out = [[0.0; LANES]; 3];
+        for c in 0..3 {
+            for i in 0..LANES {
+                out[c][i] = a[c] + self.ambient[c][i] + self.diffuse[c][i] + self.specular[c][i];
+            }
+        }
+        out
+    }
+}
+
 /// Adds one light whose `N·L`, factor (attenuation × spot) and lobe base (per lane) are
 /// known, with weights `w`: the ambient part, the gate, the diffuse term and the kernel.
 /// `lit` is the gate, `spec` masks the highlight (the gate, and no highlight where `V` is
@@ -217,8 +252,7 @@ fn block<K: PowerKernel, const FMA: bool>(
     kernel: &K,
     n: &[Lanes; 3],
     p: Option<&[Lanes; 3]>,
-    out: &mut [Lanes; 3],
-) {
+) -> Sums {
     let zero = [[0.0; LANES]; 3];
     let mut sums = Sums { ambient: zero, diffuse: zero, specular: zero };
     // V per lane for a local viewer (zero where undefined: no highlight there).
@@ -309,19 +343,14 @@ fn block<K: PowerKernel, const FMA: bool>(
         }
         add_light::<K, FMA>(scene, kernel, &mut sums, &ndl, &factor, &w, &lit, &spec, &mut base);
     }
-    let a = [scene.ambient.r, scene.ambient.g, scene.ambient.b];
-    for c in 0..3 {
-        for i in 0..LANES {
-            out[c][i] = a[c] + sums.ambient[c][i] + sums.diffuse[c][i] + sums.specular[c][i];
-        }
-    }
+    sums
 }
 
 /// [`block`] for scenes whose lights are all directional, with an infinite viewer: `L`,
 /// `V` and `H` are the same for every sample, so the loop over a block is pure
 /// arithmetic on `N` with broadcast constants.
 #[inline(always)]
-fn block_uniform<K: PowerKernel, const FMA: bool>(scene: &Scene<'_>, kernel: &K, n: &[Lanes; 3], out: &mut [Lanes; 3]) {
+fn block_uniform<K: PowerKernel, const FMA: bool>(scene: &Scene<'_>, kernel: &K, n: &[Lanes; 3]) -> Sums {
     let mut dr = [0.0; LANES];
     let mut dg = [0.0; LANES];
     let mut db = [0.0; LANES];
@@ -371,12 +400,7 @@ fn block_uniform<K: PowerKernel, const FMA: bool>(scene: &Scene<'_>, kernel: &K,
             }
         }
     }
-    let a = scene.ambient;
-    for i in 0..LANES {
-        out[0][i] = a.r + dr[i] + sr[i];
-        out[1][i] = a.g + dg[i] + sg[i];
-        out[2][i] = a.b + db[i] + sb[i];
-    }
+    Sums { ambient: [[0.0; LANES]; 3], diffuse: [dr, dg, db], specular: [sr, sg, sb] }
 }
 
 /// Loads `len ≤ LANES` samples at `at` into lane arrays (zeros past `len`).
@@ -410,27 +434,35 @@ fn store(out: &mut SoaRgbMut<'_>, o: &[Lanes; 3], at: usize, len: usize) {
     }
 }
 
+/// The colour slices as three component slices, for [`load`].
+fn rgb_as_soa3(c: SoaRgb<'_>) -> Soa3<'_> {
+    Soa3 { x: c.r, y: c.g, z: c.b }
+}
+
 /// All blocks; the last one padded with zero normals (unlit) and stored partially.
 #[inline(always)]
 pub(super) fn blocks<K: PowerKernel, const FMA: bool>(
     scene: &Scene<'_>,
     kernel: &K,
-    normals: Soa3<'_>,
-    positions: Option<Soa3<'_>>,
+    samples: Samples<'_>,
     mut out: SoaRgbMut<'_>,
 ) {
     let total = out.r.len();
     let mut at = 0;
     while at < total {
         let len = LANES.min(total - at);
-        let n = normalize_lanes::<FMA>(&load(normals, at, len));
-        let mut o = [[0.0; LANES]; 3];
-        if scene.uniform {
-            block_uniform::<K, FMA>(scene, kernel, &n, &mut o);
+        let n = normalize_lanes::<FMA>(&load(samples.normals, at, len));
+        let albedo = Albedo {
+            diffuse: samples.diffuse.map(|c| load(rgb_as_soa3(c), at, len)),
+            specular: samples.specular.map(|c| load(rgb_as_soa3(c), at, len)),
+        };
+        let mut sums = if scene.uniform {
+            block_uniform::<K, FMA>(scene, kernel, &n)
         } else {
-            let p = positions.map(|p| load(p, at, len));
-            block::<K, FMA>(scene, kernel, &n, p.as_ref(), &mut o);
-        }
+            let p = samples.positions.map(|p| load(p, at, len));
+            block::<K, FMA>(scene, kernel, &n, p.as_ref())
+        };
+        let o = sums.total(scene, &albedo);
         store(&mut out, &o, at, len);
         at += len;
     }
@@ -442,17 +474,11 @@ pub(super) fn blocks<K: PowerKernel, const FMA: bool>(
     "x86_64+avx2+fma+bmi1+bmi2+lzcnt+popcnt",
     "aarch64+neon",
 ))]
-fn dispatch<K: PowerKernel>(
-    scene: &Scene<'_>,
-    kernel: &K,
-    normals: Soa3<'_>,
-    positions: Option<Soa3<'_>>,
-    out: SoaRgbMut<'_>,
-) {
+fn dispatch<K: PowerKernel>(scene: &Scene<'_>, kernel: &K, samples: Samples<'_>, out: SoaRgbMut<'_>) {
     if multiversion::target::target_cfg_f!(target_feature = "fma") {
-        blocks::<K, true>(scene, kernel, normals, positions, out);
+        blocks::<K, true>(scene, kernel, samples, out);
     } else {
-        blocks::<K, false>(scene, kernel, normals, positions, out);
+        blocks::<K, false>(scene, kernel, samples, out);
     }
 }
 
@@ -462,8 +488,7 @@ pub(super) fn run<K: PowerKernel>(
     which: super::Loop,
     scene: &Scene<'_>,
     kernel: &K,
-    normals: Soa3<'_>,
-    positions: Option<Soa3<'_>>,
+    samples: Samples<'_>,
     out: SoaRgbMut<'_>,
 ) -> bool {
     use super::Loop;
@@ -474,15 +499,15 @@ pub(super) fn run<K: PowerKernel>(
         if which == Loop::Auto
             && let Some(v4) = pulp::x86::V4::try_new()
         {
-            super::uniform::uniform::<_, 2, K>(v4, scene, kernel, normals, out);
+            super::uniform::uniform::<_, 2, K>(v4, scene, kernel, samples, out);
             return true;
         }
         if let Some(v3) = pulp::x86::V3::try_new() {
-            super::uniform::uniform::<_, 2, K>(v3, scene, kernel, normals, out);
+            super::uniform::uniform::<_, 2, K>(v3, scene, kernel, samples, out);
             return true;
         }
     }
-    dispatch(scene, kernel, normals, positions, out);
+    dispatch(scene, kernel, samples, out);
     match which {
         Loop::Auto | Loop::Portable => true,
         Loop::Avx2 => false,

@@ -40,7 +40,7 @@ use glam::Vec3;
 use super::isa::Isa;
 use super::scene::{Prepared, Scene, TINY};
 use super::simd::blocks;
-use super::{Soa3, SoaRgbMut};
+use super::{Samples, Soa3, SoaRgb, SoaRgbMut};
 use crate::Viewer;
 use crate::power::{PowerKernel, Shape};
 
@@ -80,16 +80,32 @@ pub(super) fn uniform<I: Isa, const U: usize, K: PowerKernel>(
     isa: I,
     scene: &Scene<'_>,
     kernel: &K,
-    normals: Soa3<'_>,
+    samples: Samples<'_>,
     out: SoaRgbMut<'_>,
 ) {
     const { assert!(I::W * U <= MAX_STEP && (I::W * U).is_multiple_of(16), "whole 16-lane blocks per iteration") };
+    if samples.diffuse.is_some() || samples.specular.is_some() {
+        by_shape::<I, U, K, true>(isa, scene, kernel, samples, out);
+    } else {
+        by_shape::<I, U, K, false>(isa, scene, kernel, samples, out);
+    }
+}
+
+/// [`uniform`] for the kernel's [`Shape`], with per-sample albedo (`A`) or without.
+#[inline(always)]
+fn by_shape<I: Isa, const U: usize, K: PowerKernel, const A: bool>(
+    isa: I,
+    scene: &Scene<'_>,
+    kernel: &K,
+    samples: Samples<'_>,
+    out: SoaRgbMut<'_>,
+) {
     match kernel.shape() {
-        Shape::Integer { n, below } => run::<I, U, K, POW_INTEGER>(isa, scene, kernel, (n, below), normals, out),
+        Shape::Integer { n, below } => run::<I, U, K, POW_INTEGER, A>(isa, scene, kernel, (n, below), samples, out),
         Shape::IntegerWide { n, below } => {
-            run::<I, U, K, POW_INTEGER_WIDE>(isa, scene, kernel, (n, below), normals, out);
+            run::<I, U, K, POW_INTEGER_WIDE, A>(isa, scene, kernel, (n, below), samples, out);
         }
-        Shape::Opaque => run::<I, U, K, POW_OPAQUE>(isa, scene, kernel, (0, 0.0), normals, out),
+        Shape::Opaque => run::<I, U, K, POW_OPAQUE, A>(isa, scene, kernel, (0, 0.0), samples, out),
     }
 }
 
@@ -179,12 +195,9 @@ fn pow<I: Isa, const U: usize, K: PowerKernel, const P: u8>(
 }
 
 /// The sub-slices `at..at + len` of the inputs and outputs.
-fn part<'a>(n: Soa3<'a>, out: &'a mut SoaRgbMut<'_>, at: usize, len: usize) -> (Soa3<'a>, SoaRgbMut<'a>) {
+fn part<'a>(s: Samples<'a>, out: &'a mut SoaRgbMut<'_>, at: usize, len: usize) -> (Samples<'a>, SoaRgbMut<'a>) {
     let r = at..at + len;
-    (
-        Soa3 { x: &n.x[r.clone()], y: &n.y[r.clone()], z: &n.z[r.clone()] },
-        SoaRgbMut { r: &mut out.r[r.clone()], g: &mut out.g[r.clone()], b: &mut out.b[r] },
-    )
+    (s.slice(r.clone()), SoaRgbMut { r: &mut out.r[r.clone()], g: &mut out.g[r.clone()], b: &mut out.b[r] })
 }
 
 /// What every block reads: the lights and the material, as broadcast scalars.
@@ -201,11 +214,12 @@ struct Ctx<'d> {
 /// whose normal was ordinary (`TINY ≤ ‖N‖² < ∞`); the other lanes hold garbage and are redone
 /// by the caller. Each lane's result depends on that lane's normal alone.
 #[inline(always)]
-fn block<I: Isa, const U: usize, K: PowerKernel, const P: u8>(
+fn block<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool>(
     isa: I,
     ctx: &Ctx<'_>,
     kernel: &K,
     [nx, ny, nz]: [[I::F; U]; 3],
+    albedo: &[[[I::F; U]; 3]; 2],
 ) -> ([[I::F; U]; 3], [u32; U]) {
     let zero = isa.splat(0.0);
     let mut inv = [zero; U];
@@ -224,8 +238,11 @@ fn block<I: Isa, const U: usize, K: PowerKernel, const P: u8>(
             ndv[u] = isa.mul(dot(isa, nx[u], ny[u], nz[u], ctx.v), inv[u]);
         }
     }
-    // Accumulated straight into the output, from the ambient term.
-    let mut rgb = [[isa.splat(ctx.ambient[0]); U], [isa.splat(ctx.ambient[1]); U], [isa.splat(ctx.ambient[2]); U]];
+    // Without albedo, accumulated straight into the output from the ambient term; with it,
+    // the diffuse and specular sums apart, each multiplied by its albedo at the end.
+    let amb = [[isa.splat(ctx.ambient[0]); U], [isa.splat(ctx.ambient[1]); U], [isa.splat(ctx.ambient[2]); U]];
+    let mut rgb = if A { [[zero; U]; 3] } else { amb };
+    let mut spec = [[zero; U]; 3];
     for d in ctx.dirs {
         let mut ndl = [zero; U];
         let mut base = [zero; U];
@@ -248,9 +265,16 @@ fn block<I: Isa, const U: usize, K: PowerKernel, const P: u8>(
             for u in 0..U {
                 // The gate: no highlight where N·L ≤ 0.
                 let p = isa.keep(isa.gt(ndl[u], zero), p[u]);
-                for (ch, w) in rgb.iter_mut().zip(d.es) {
+                for (ch, w) in (if A { &mut spec } else { &mut rgb }).iter_mut().zip(d.es) {
                     ch[u] = isa.fmadd(isa.splat(w), p, ch[u]);
                 }
+            }
+        }
+    }
+    if A {
+        for c in 0..3 {
+            for u in 0..U {
+                rgb[c][u] = isa.fmadd(spec[c][u], albedo[1][c][u], isa.fmadd(rgb[c][u], albedo[0][c][u], amb[c][u]));
             }
         }
     }
@@ -265,7 +289,7 @@ fn block<I: Isa, const U: usize, K: PowerKernel, const P: u8>(
 fn redo_odd<K: PowerKernel, const U: usize>(
     scene: &Scene<'_>,
     kernel: &K,
-    normals: Soa3<'_>,
+    samples: Samples<'_>,
     out: &mut SoaRgbMut<'_>,
     at: usize,
     len: usize,
@@ -274,20 +298,20 @@ fn redo_odd<K: PowerKernel, const U: usize>(
 ) {
     for i in 0..len {
         if fine[i / w] & (1 << (i % w)) == 0 {
-            let (n, o) = part(normals, out, at + i, 1);
-            blocks::<K, false>(scene, kernel, n, None, o);
+            let (s, o) = part(samples, out, at + i, 1);
+            blocks::<K, false>(scene, kernel, s, o);
         }
     }
 }
 
 /// Prepares the lights once, then runs the loop over the whole iterations and the padded tail.
 #[inline(always)]
-fn run<I: Isa, const U: usize, K: PowerKernel, const P: u8>(
+fn run<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool>(
     isa: I,
     scene: &Scene<'_>,
     kernel: &K,
     pw: (u32, f32),
-    normals: Soa3<'_>,
+    samples: Samples<'_>,
     mut out: SoaRgbMut<'_>,
 ) {
     let v = match scene.viewer {
@@ -320,23 +344,23 @@ fn run<I: Isa, const U: usize, K: PowerKernel, const P: u8>(
     // 64-byte line (the three outputs of one allocation pattern usually share the offset),
     // so that whole-register stores fill whole cache lines on their way to memory.
     let head = if total >= STREAMING { ((16 - (out.r.as_ptr() as usize / 4) % 16) % 16).min(total) } else { 0 };
-    padded::<I, U, K, P>(isa, &ctx, scene, kernel, normals, &mut out, 0, head);
+    padded::<I, U, K, P, A>(isa, &ctx, scene, kernel, samples, &mut out, 0, head);
     let full = head + (total - head) / step * step;
-    let (n, o) = part(normals, &mut out, head, full - head);
-    isa.vectorize(Steps::<I, U, K, P> { isa, ctx: &ctx, scene, kernel, normals: n, out: o });
-    padded::<I, U, K, P>(isa, &ctx, scene, kernel, normals, &mut out, full, total - full);
+    let (s, o) = part(samples, &mut out, head, full - head);
+    isa.vectorize(Steps::<I, U, K, P, A> { isa, ctx: &ctx, scene, kernel, samples: s, out: o });
+    padded::<I, U, K, P, A>(isa, &ctx, scene, kernel, samples, &mut out, full, total - full);
 }
 
 /// The `len < W·U` samples at `at` through the same code, padded with N = +z (an ordinary
-/// normal).
+/// normal) and albedo 1.
 #[inline(always)]
 #[allow(clippy::too_many_arguments, reason = "the loop's state")]
-fn padded<I: Isa, const U: usize, K: PowerKernel, const P: u8>(
+fn padded<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool>(
     isa: I,
     ctx: &Ctx<'_>,
     scene: &Scene<'_>,
     kernel: &K,
-    normals: Soa3<'_>,
+    samples: Samples<'_>,
     out: &mut SoaRgbMut<'_>,
     at: usize,
     len: usize,
@@ -346,17 +370,33 @@ fn padded<I: Isa, const U: usize, K: PowerKernel, const P: u8>(
     }
     let step = I::W * U;
     let r = at..at + len;
+    let normals = samples.normals;
     let mut n = [[0.0_f32; MAX_STEP], [0.0; MAX_STEP], [1.0; MAX_STEP]];
     n[0][..len].copy_from_slice(&normals.x[r.clone()]);
     n[1][..len].copy_from_slice(&normals.y[r.clone()]);
     n[2][..len].copy_from_slice(&normals.z[r.clone()]);
+    let mut alb = [[[1.0_f32; MAX_STEP]; 3]; 2];
+    for (a, given) in alb.iter_mut().zip([samples.diffuse, samples.specular]) {
+        if let Some(c) = given {
+            a[0][..len].copy_from_slice(&c.r[r.clone()]);
+            a[1][..len].copy_from_slice(&c.g[r.clone()]);
+            a[2][..len].copy_from_slice(&c.b[r.clone()]);
+        }
+    }
+    let [ad, asp] = &alb;
+    let padded = Samples {
+        normals: Soa3 { x: &n[0][..step], y: &n[1][..step], z: &n[2][..step] },
+        positions: None,
+        diffuse: samples.diffuse.map(|_| SoaRgb { r: &ad[0][..step], g: &ad[1][..step], b: &ad[2][..step] }),
+        specular: samples.specular.map(|_| SoaRgb { r: &asp[0][..step], g: &asp[1][..step], b: &asp[2][..step] }),
+    };
     let [mut rr, mut g, mut b] = [[0.0_f32; MAX_STEP]; 3];
-    isa.vectorize(Steps::<I, U, K, P> {
+    isa.vectorize(Steps::<I, U, K, P, A> {
         isa,
         ctx,
         scene,
         kernel,
-        normals: Soa3 { x: &n[0][..step], y: &n[1][..step], z: &n[2][..step] },
+        samples: padded,
         out: SoaRgbMut { r: &mut rr[..step], g: &mut g[..step], b: &mut b[..step] },
     });
     out.r[r.clone()].copy_from_slice(&rr[..len]);
@@ -365,52 +405,72 @@ fn padded<I: Isa, const U: usize, K: PowerKernel, const P: u8>(
 }
 
 /// One call of [`whole_steps`], run by the token's `vectorize` with the features enabled
-/// (everything it calls is `#[inline(always)]`; each `(I, U, K, P)` gets one copy of the
+/// (everything it calls is `#[inline(always)]`; each `(I, U, K, P, A)` gets one copy of the
 /// loop).
-struct Steps<'a, 'c, 'n, 'o, I, const U: usize, K, const P: u8> {
+struct Steps<'a, 'c, 's, 'o, I, const U: usize, K, const P: u8, const A: bool> {
     isa: I,
     ctx: &'a Ctx<'c>,
     scene: &'a Scene<'c>,
     kernel: &'a K,
-    normals: Soa3<'n>,
+    samples: Samples<'s>,
     out: SoaRgbMut<'o>,
 }
 
-impl<I: Isa, const U: usize, K: PowerKernel, const P: u8> pulp::NullaryFnOnce for Steps<'_, '_, '_, '_, I, U, K, P> {
+impl<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool> pulp::NullaryFnOnce
+    for Steps<'_, '_, '_, '_, I, U, K, P, A>
+{
     type Output = ();
     #[inline(always)]
     fn call(self) {
-        whole_steps::<I, U, K, P>(self.isa, self.ctx, self.scene, self.kernel, self.normals, self.out);
+        whole_steps::<I, U, K, P, A>(self.isa, self.ctx, self.scene, self.kernel, self.samples, self.out);
+    }
+}
+
+/// `W` values of `c` at `i`, or 1 where `c` is not given.
+#[inline(always)]
+fn load_or_one<I: Isa>(isa: I, c: Option<&[f32]>, i: usize) -> I::F {
+    match c {
+        Some(c) => isa.load(&c[i..]),
+        None => isa.splat(1.0),
     }
 }
 
 /// The loop over a multiple of `W·U` samples.
 #[inline(always)]
-fn whole_steps<I: Isa, const U: usize, K: PowerKernel, const P: u8>(
+fn whole_steps<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool>(
     isa: I,
     ctx: &Ctx<'_>,
     scene: &Scene<'_>,
     kernel: &K,
-    normals: Soa3<'_>,
+    samples: Samples<'_>,
     out: SoaRgbMut<'_>,
 ) {
     let zero = isa.splat(0.0);
     let step = I::W * U;
     let all = if I::W == 32 { u32::MAX } else { (1 << I::W) - 1 };
-    // All six slices cut to one length, so the compiler can drop the bounds checks.
+    // All slices cut to one length, so the compiler can drop the bounds checks.
     let len = out.r.len();
-    let normals = Soa3 { x: &normals.x[..len], y: &normals.y[..len], z: &normals.z[..len] };
+    let samples = samples.slice(0..len);
+    let normals = samples.normals;
     let mut out = SoaRgbMut { r: &mut out.r[..len], g: &mut out.g[..len], b: &mut out.b[..len] };
     let mut at = 0;
     while at + step <= len {
         let mut n = [[zero; U]; 3];
+        let mut albedo = [[[zero; U]; 3]; 2];
         for u in 0..U {
             let i = at + u * I::W;
             n[0][u] = isa.load(&normals.x[i..]);
             n[1][u] = isa.load(&normals.y[i..]);
             n[2][u] = isa.load(&normals.z[i..]);
+            if A {
+                for (a, given) in albedo.iter_mut().zip([samples.diffuse, samples.specular]) {
+                    a[0][u] = load_or_one(isa, given.map(|c| c.r), i);
+                    a[1][u] = load_or_one(isa, given.map(|c| c.g), i);
+                    a[2][u] = load_or_one(isa, given.map(|c| c.b), i);
+                }
+            }
         }
-        let (o, fine) = block::<I, U, K, P>(isa, ctx, kernel, n);
+        let (o, fine) = block::<I, U, K, P, A>(isa, ctx, kernel, n, &albedo);
         for u in 0..U {
             let i = at + u * I::W;
             isa.store(&mut out.r[i..], o[0][u]);
@@ -418,7 +478,7 @@ fn whole_steps<I: Isa, const U: usize, K: PowerKernel, const P: u8>(
             isa.store(&mut out.b[i..], o[2][u]);
         }
         if fine != [all; U] {
-            redo_odd::<K, U>(scene, kernel, normals, &mut out, at, step, fine, I::W);
+            redo_odd::<K, U>(scene, kernel, samples, &mut out, at, step, fine, I::W);
         }
         at += step;
     }
