@@ -1,16 +1,21 @@
-//! The vector vocabulary of the hand-written [`uniform`](super::uniform) loop, for the two
-//! x86-64 levels it is written for: AVX-512 (`pulp::x86::V4`, 16 lanes) and AVX2 + FMA
-//! (`pulp::x86::V3`, 8 lanes).
+//! The vector vocabulary of the hand-written batch loop ([`registers`](super::registers)):
+//! what the loop needs from an instruction set, implemented for AVX-512
+//! (`pulp::x86::V4`, 16 lanes) and AVX2 + FMA (`pulp::x86::V3`, 8 lanes) in
+//! [`x86`](super::x86), and for plain lane arrays that the compiler vectorises
+//! ([`Portable`], 16 lanes, any CPU).
 //!
 //! Each method is one or two instructions, `#[inline(always)]`, so that the loop compiles
-//! inside the token's `vectorize` with the features enabled. The tokens make the intrinsics
-//! safe to call: one exists only on a CPU that has the features (detected at run time with
-//! `std`, at compile time without).
+//! inside the token's `vectorize` with the features enabled. The x86 tokens make the
+//! intrinsics safe to call: one exists only on a CPU that has the features (detected at run
+//! time with `std`, at compile time without).
 
-use core::arch::x86_64::{__m256, __m256d, __m512, __m512d, __mmask16, _CMP_GE_OQ, _CMP_GT_OQ, _CMP_LT_OQ};
-
-use pulp::bytemuck::cast;
-use pulp::x86::{V3, V4};
+/// A computation run with an instruction set's features enabled ([`Isa::vectorize`]).
+pub(super) trait Body {
+    /// What it returns.
+    type Output;
+    /// Runs it.
+    fn call(self) -> Self::Output;
+}
 
 /// What the loop needs from an instruction set. `F` holds `W` f32 lanes, `D` half as many
 /// f64 lanes, `M` a per-lane mask.
@@ -25,9 +30,20 @@ pub(super) trait Isa: Copy {
     const W: usize;
 
     /// Runs `op` with the instruction set's features enabled.
-    fn vectorize<Op: pulp::NullaryFnOnce>(self, op: Op) -> Op::Output;
+    fn vectorize<Op: Body>(self, op: Op) -> Op::Output;
+
+    /// Whether `fmadd` and friends are fused (the power kernels' `FMA` parameter).
+    const FMA: bool;
 
     fn splat(self, x: f32) -> Self::F;
+    fn add(self, a: Self::F, b: Self::F) -> Self::F;
+    fn sub(self, a: Self::F, b: Self::F) -> Self::F;
+    /// `a / b`, correctly rounded.
+    fn div(self, a: Self::F, b: Self::F) -> Self::F;
+    /// `|a|`.
+    fn abs(self, a: Self::F) -> Self::F;
+    /// `a` where `m`, else `b`.
+    fn select(self, m: Self::M, a: Self::F, b: Self::F) -> Self::F;
     /// The first `W` values of `s` (which has at least `W`).
     fn load(self, s: &[f32]) -> Self::F;
     /// Writes the lanes to the first `W` values of `s`.
@@ -49,6 +65,8 @@ pub(super) trait Isa: Copy {
     fn gt(self, a: Self::F, b: Self::F) -> Self::M;
     /// `a < b` per lane (false for NaN).
     fn lt(self, a: Self::F, b: Self::F) -> Self::M;
+    /// `a ≤ b` per lane (false for NaN).
+    fn le(self, a: Self::F, b: Self::F) -> Self::M;
     fn and(self, a: Self::M, b: Self::M) -> Self::M;
     /// Bit `i` set where lane `i` of the mask is set.
     fn bits(self, m: Self::M) -> u32;
@@ -61,192 +79,195 @@ pub(super) trait Isa: Copy {
     fn mul_d(self, a: Self::D, b: Self::D) -> Self::D;
 }
 
-impl Isa for V4 {
-    type F = __m512;
-    type D = __m512d;
-    type M = __mmask16;
-    const W: usize = 16;
+/// Lanes of the portable "instruction set".
+const PW: usize = 16;
 
+/// Plain arrays of 16 lanes, every operation a loop the compiler vectorises for whatever
+/// target the caller is compiled for (`multiversion` compiles it for AVX-512, AVX2 + FMA,
+/// NEON and the baseline). `FMA` says whether multiply-adds are fused (`mul_add`, fast only
+/// where the target has FMA). `1/√x` is the classic bit-level first guess (≤ 3.4e-2
+/// relative) and two Newton steps (1.8e-3, then 4.6e-6); the loop adds the third.
+#[derive(Clone, Copy, Debug)]
+pub(super) struct Portable<const FMA: bool>;
+
+impl<const FMA: bool> Portable<FMA> {
     #[inline(always)]
-    fn vectorize<Op: pulp::NullaryFnOnce>(self, op: Op) -> Op::Output {
-        V4::vectorize(self, op)
+    fn map(a: [f32; PW], f: impl Fn(f32) -> f32) -> [f32; PW] {
+        let mut r = [0.0; PW];
+        for i in 0..PW {
+            r[i] = f(a[i]);
+        }
+        r
     }
     #[inline(always)]
-    fn splat(self, x: f32) -> __m512 {
-        self.avx512f._mm512_set1_ps(x)
+    fn zip(a: [f32; PW], b: [f32; PW], f: impl Fn(f32, f32) -> f32) -> [f32; PW] {
+        let mut r = [0.0; PW];
+        for i in 0..PW {
+            r[i] = f(a[i], b[i]);
+        }
+        r
     }
     #[inline(always)]
-    fn load(self, s: &[f32]) -> __m512 {
-        let a: [f32; 16] = s[..16].try_into().unwrap_or([0.0; 16]);
-        cast(a)
+    fn zip3(a: [f32; PW], b: [f32; PW], c: [f32; PW], f: impl Fn(f32, f32, f32) -> f32) -> [f32; PW] {
+        let mut r = [0.0; PW];
+        for i in 0..PW {
+            r[i] = f(a[i], b[i], c[i]);
+        }
+        r
     }
     #[inline(always)]
-    fn store(self, s: &mut [f32], v: __m512) {
-        s[..16].copy_from_slice(&cast::<__m512, [f32; 16]>(v));
-    }
-    #[inline(always)]
-    fn mul(self, a: __m512, b: __m512) -> __m512 {
-        self.avx512f._mm512_mul_ps(a, b)
-    }
-    #[inline(always)]
-    fn fmadd(self, a: __m512, b: __m512, c: __m512) -> __m512 {
-        self.avx512f._mm512_fmadd_ps(a, b, c)
-    }
-    #[inline(always)]
-    fn fmsub(self, a: __m512, b: __m512, c: __m512) -> __m512 {
-        self.avx512f._mm512_fmsub_ps(a, b, c)
-    }
-    #[inline(always)]
-    fn fnmadd(self, a: __m512, b: __m512, c: __m512) -> __m512 {
-        self.avx512f._mm512_fnmadd_ps(a, b, c)
-    }
-    #[inline(always)]
-    fn min(self, a: __m512, b: __m512) -> __m512 {
-        self.avx512f._mm512_min_ps(a, b)
-    }
-    #[inline(always)]
-    fn max(self, a: __m512, b: __m512) -> __m512 {
-        self.avx512f._mm512_max_ps(a, b)
-    }
-    /// `vrsqrt14ps`: relative error ≤ 2⁻¹⁴.
-    #[inline(always)]
-    fn rsqrt_approx(self, x: __m512) -> __m512 {
-        self.avx512f._mm512_rsqrt14_ps(x)
-    }
-    #[inline(always)]
-    fn ge(self, a: __m512, b: __m512) -> __mmask16 {
-        self.avx512f._mm512_cmp_ps_mask::<_CMP_GE_OQ>(a, b)
-    }
-    #[inline(always)]
-    fn gt(self, a: __m512, b: __m512) -> __mmask16 {
-        self.avx512f._mm512_cmp_ps_mask::<_CMP_GT_OQ>(a, b)
-    }
-    #[inline(always)]
-    fn lt(self, a: __m512, b: __m512) -> __mmask16 {
-        self.avx512f._mm512_cmp_ps_mask::<_CMP_LT_OQ>(a, b)
-    }
-    #[inline(always)]
-    fn and(self, a: __mmask16, b: __mmask16) -> __mmask16 {
-        a & b
-    }
-    #[inline(always)]
-    fn bits(self, m: __mmask16) -> u32 {
-        u32::from(m)
-    }
-    #[inline(always)]
-    fn keep(self, m: __mmask16, a: __m512) -> __m512 {
-        self.avx512f._mm512_maskz_mov_ps(m, a)
-    }
-    #[inline(always)]
-    fn widen(self, a: __m512) -> [__m512d; 2] {
-        [
-            self.avx512f._mm512_cvtps_pd(self.avx512f._mm512_castps512_ps256(a)),
-            self.avx512f._mm512_cvtps_pd(self.avx512dq._mm512_extractf32x8_ps::<1>(a)),
-        ]
-    }
-    #[inline(always)]
-    fn narrow(self, [lo, hi]: [__m512d; 2]) -> __m512 {
-        self.avx512dq._mm512_insertf32x8::<1>(
-            self.avx512f._mm512_castps256_ps512(self.avx512f._mm512_cvtpd_ps(lo)),
-            self.avx512f._mm512_cvtpd_ps(hi),
-        )
-    }
-    #[inline(always)]
-    fn mul_d(self, a: __m512d, b: __m512d) -> __m512d {
-        self.avx512f._mm512_mul_pd(a, b)
+    fn cmp(a: [f32; PW], b: [f32; PW], f: impl Fn(f32, f32) -> bool) -> [bool; PW] {
+        let mut r = [false; PW];
+        for i in 0..PW {
+            r[i] = f(a[i], b[i]);
+        }
+        r
     }
 }
 
-impl Isa for V3 {
-    type F = __m256;
-    type D = __m256d;
-    type M = __m256;
-    const W: usize = 8;
+#[allow(clippy::needless_range_loop, reason = "lane loops index several arrays in step; that is what vectorises")]
+impl<const FMA: bool> Isa for Portable<FMA> {
+    type F = [f32; PW];
+    type D = [f64; PW / 2];
+    type M = [bool; PW];
+    const W: usize = PW;
+    const FMA: bool = FMA;
 
     #[inline(always)]
-    fn vectorize<Op: pulp::NullaryFnOnce>(self, op: Op) -> Op::Output {
-        V3::vectorize(self, op)
+    fn vectorize<Op: Body>(self, op: Op) -> Op::Output {
+        op.call()
     }
     #[inline(always)]
-    fn splat(self, x: f32) -> __m256 {
-        self.avx._mm256_set1_ps(x)
+    fn splat(self, x: f32) -> [f32; PW] {
+        [x; PW]
     }
     #[inline(always)]
-    fn load(self, s: &[f32]) -> __m256 {
-        let a: [f32; 8] = s[..8].try_into().unwrap_or([0.0; 8]);
-        cast(a)
+    fn add(self, a: [f32; PW], b: [f32; PW]) -> [f32; PW] {
+        Self::zip(a, b, |a, b| a + b)
     }
     #[inline(always)]
-    fn store(self, s: &mut [f32], v: __m256) {
-        s[..8].copy_from_slice(&cast::<__m256, [f32; 8]>(v));
+    fn sub(self, a: [f32; PW], b: [f32; PW]) -> [f32; PW] {
+        Self::zip(a, b, |a, b| a - b)
     }
     #[inline(always)]
-    fn mul(self, a: __m256, b: __m256) -> __m256 {
-        self.avx._mm256_mul_ps(a, b)
+    fn div(self, a: [f32; PW], b: [f32; PW]) -> [f32; PW] {
+        Self::zip(a, b, |a, b| a / b)
     }
     #[inline(always)]
-    fn fmadd(self, a: __m256, b: __m256, c: __m256) -> __m256 {
-        self.fma._mm256_fmadd_ps(a, b, c)
+    fn abs(self, a: [f32; PW]) -> [f32; PW] {
+        Self::map(a, |a| f32::from_bits(a.to_bits() & 0x7fff_ffff))
     }
     #[inline(always)]
-    fn fmsub(self, a: __m256, b: __m256, c: __m256) -> __m256 {
-        self.fma._mm256_fmsub_ps(a, b, c)
+    fn select(self, m: [bool; PW], a: [f32; PW], b: [f32; PW]) -> [f32; PW] {
+        let mut r = [0.0; PW];
+        for i in 0..PW {
+            r[i] = if m[i] { a[i] } else { b[i] };
+        }
+        r
     }
     #[inline(always)]
-    fn fnmadd(self, a: __m256, b: __m256, c: __m256) -> __m256 {
-        self.fma._mm256_fnmadd_ps(a, b, c)
+    fn load(self, s: &[f32]) -> [f32; PW] {
+        let mut a = [0.0; PW];
+        a.copy_from_slice(&s[..PW]);
+        a
     }
     #[inline(always)]
-    fn min(self, a: __m256, b: __m256) -> __m256 {
-        self.avx._mm256_min_ps(a, b)
+    fn store(self, s: &mut [f32], v: [f32; PW]) {
+        s[..PW].copy_from_slice(&v);
     }
     #[inline(always)]
-    fn max(self, a: __m256, b: __m256) -> __m256 {
-        self.avx._mm256_max_ps(a, b)
-    }
-    /// `vrsqrtps`: relative error ≤ 1.5·2⁻¹² (Intel's bound), so one Newton step leaves
-    /// ≈ 3.4·2⁻²⁴ (about 2 ulp) — the loop does one.
-    #[inline(always)]
-    fn rsqrt_approx(self, x: __m256) -> __m256 {
-        self.avx._mm256_rsqrt_ps(x)
+    fn mul(self, a: [f32; PW], b: [f32; PW]) -> [f32; PW] {
+        Self::zip(a, b, |a, b| a * b)
     }
     #[inline(always)]
-    fn ge(self, a: __m256, b: __m256) -> __m256 {
-        self.avx._mm256_cmp_ps::<_CMP_GE_OQ>(a, b)
+    fn fmadd(self, a: [f32; PW], b: [f32; PW], c: [f32; PW]) -> [f32; PW] {
+        Self::zip3(a, b, c, crate::power::mad::<FMA>)
     }
     #[inline(always)]
-    fn gt(self, a: __m256, b: __m256) -> __m256 {
-        self.avx._mm256_cmp_ps::<_CMP_GT_OQ>(a, b)
+    fn fmsub(self, a: [f32; PW], b: [f32; PW], c: [f32; PW]) -> [f32; PW] {
+        Self::zip3(a, b, c, |a, b, c| crate::power::mad::<FMA>(a, b, -c))
     }
     #[inline(always)]
-    fn lt(self, a: __m256, b: __m256) -> __m256 {
-        self.avx._mm256_cmp_ps::<_CMP_LT_OQ>(a, b)
+    fn fnmadd(self, a: [f32; PW], b: [f32; PW], c: [f32; PW]) -> [f32; PW] {
+        Self::zip3(a, b, c, |a, b, c| crate::power::mad::<FMA>(-a, b, c))
     }
     #[inline(always)]
-    fn and(self, a: __m256, b: __m256) -> __m256 {
-        self.avx._mm256_and_ps(a, b)
+    fn min(self, a: [f32; PW], b: [f32; PW]) -> [f32; PW] {
+        // As `minps`: the second operand where either is NaN.
+        Self::zip(a, b, |a, b| if a < b { a } else { b })
     }
     #[inline(always)]
-    fn bits(self, m: __m256) -> u32 {
-        self.avx._mm256_movemask_ps(m) as u32
+    fn max(self, a: [f32; PW], b: [f32; PW]) -> [f32; PW] {
+        Self::zip(a, b, |a, b| if a > b { a } else { b })
     }
     #[inline(always)]
-    fn keep(self, m: __m256, a: __m256) -> __m256 {
-        self.avx._mm256_and_ps(m, a)
+    fn rsqrt_approx(self, x: [f32; PW]) -> [f32; PW] {
+        Self::map(x, |x| {
+            let h = 0.5 * x;
+            let mut y = f32::from_bits(0x5f37_5a86_u32.wrapping_sub(x.to_bits() >> 1));
+            y *= crate::power::mad::<FMA>(-h * y, y, 1.5);
+            y *= crate::power::mad::<FMA>(-h * y, y, 1.5);
+            y
+        })
     }
     #[inline(always)]
-    fn widen(self, a: __m256) -> [__m256d; 2] {
-        [
-            self.avx._mm256_cvtps_pd(self.avx._mm256_castps256_ps128(a)),
-            self.avx._mm256_cvtps_pd(self.avx._mm256_extractf128_ps::<1>(a)),
-        ]
+    fn ge(self, a: [f32; PW], b: [f32; PW]) -> [bool; PW] {
+        Self::cmp(a, b, |a, b| a >= b)
     }
     #[inline(always)]
-    fn narrow(self, [lo, hi]: [__m256d; 2]) -> __m256 {
-        self.avx._mm256_set_m128(self.avx._mm256_cvtpd_ps(hi), self.avx._mm256_cvtpd_ps(lo))
+    fn gt(self, a: [f32; PW], b: [f32; PW]) -> [bool; PW] {
+        Self::cmp(a, b, |a, b| a > b)
     }
     #[inline(always)]
-    fn mul_d(self, a: __m256d, b: __m256d) -> __m256d {
-        self.avx._mm256_mul_pd(a, b)
+    fn lt(self, a: [f32; PW], b: [f32; PW]) -> [bool; PW] {
+        Self::cmp(a, b, |a, b| a < b)
+    }
+    #[inline(always)]
+    fn le(self, a: [f32; PW], b: [f32; PW]) -> [bool; PW] {
+        Self::cmp(a, b, |a, b| a <= b)
+    }
+    #[inline(always)]
+    fn and(self, a: [bool; PW], b: [bool; PW]) -> [bool; PW] {
+        let mut r = [false; PW];
+        for i in 0..PW {
+            r[i] = a[i] & b[i];
+        }
+        r
+    }
+    #[inline(always)]
+    fn bits(self, m: [bool; PW]) -> u32 {
+        let mut r = 0;
+        for i in 0..PW {
+            r |= u32::from(m[i]) << i;
+        }
+        r
+    }
+    #[inline(always)]
+    fn keep(self, m: [bool; PW], a: [f32; PW]) -> [f32; PW] {
+        self.select(m, a, [0.0; PW])
+    }
+    #[inline(always)]
+    fn widen(self, a: [f32; PW]) -> [[f64; PW / 2]; 2] {
+        let mut r = [[0.0; PW / 2]; 2];
+        for i in 0..PW {
+            r[i / (PW / 2)][i % (PW / 2)] = f64::from(a[i]);
+        }
+        r
+    }
+    #[inline(always)]
+    fn narrow(self, d: [[f64; PW / 2]; 2]) -> [f32; PW] {
+        let mut r = [0.0; PW];
+        for i in 0..PW {
+            r[i] = d[i / (PW / 2)][i % (PW / 2)] as f32;
+        }
+        r
+    }
+    #[inline(always)]
+    fn mul_d(self, a: [f64; PW / 2], b: [f64; PW / 2]) -> [f64; PW / 2] {
+        let mut r = [0.0; PW / 2];
+        for i in 0..PW / 2 {
+            r[i] = a[i] * b[i];
+        }
+        r
     }
 }

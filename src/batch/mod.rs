@@ -35,14 +35,15 @@
 //! difference stays within twice the kernel's stated error plus `(n + 1)·2⁻²⁰` (relative to
 //! the light's energy).
 
-// Top-down: the entry points here, then the prepared scene, then the loops (the portable
-// block loop and the hand-written one), then the instruction sets the latter is written over.
-#[cfg(target_arch = "x86_64")]
+// Top-down: the entry points here, then the prepared scene, the choice of loop, the loop
+// and its per-sample path, then the instruction sets the loop is written over.
 mod isa;
+mod rare;
+mod registers;
 mod scene;
 mod simd;
 #[cfg(target_arch = "x86_64")]
-mod uniform;
+mod x86;
 
 use crate::power::{Kernel, PowerKernel, Precision};
 use crate::{Lighting, Material};

@@ -8,10 +8,16 @@
 //! - contribution `att·spot·(wa + max(N·L, 0)·wd + f·ws·lobe)`, `f` the gate (0 where
 //!   `N·L ≤ 0`); the ambient product is attenuated and spotted too, but never gated.
 //!
-//! Today's [`Light`] has one colour for all three and no ambient part, so `wa = 0` and
-//! `wd = colour ⊙ kd`, `ws = colour ⊙ ks`. [`Scene::two_sided`] is the flag for lighting the
-//! back of a surface with the normal flipped where `N·V < 0`; [`Lighting`] has no such mode
-//! yet, so it is always `false`.
+//! A one-colour [`Light`] has `Ia_i = 0` and `Id_i = Is_i`. [`Scene::two_sided`] is
+//! [`Lighting::two_sided`]: where `N·V < 0` the normal is flipped (and a back material, if
+//! the scene has one, is used: those samples take the per-sample path).
+//!
+//! [`Scene::ordinary`] says whether the scene lies in the range where the vector loop is
+//! proved to give the scalar path's class (finite there): every colour, reflectance and
+//! attenuation coefficient finite with magnitude ≤ [`BIG`], every position and direction
+//! finite with magnitude ≤ 2⁶⁰. Then no product of a colour, a reflectance and a factor
+//! ≤ `BIG` (checked per sample) can overflow on either path, and no `∞·0` arises; any
+//! other scene is shaded sample by sample by the scalar path (`src/batch/rare.rs`).
 
 use crate::{Attenuation, Light, Lighting, Material, Rgb, Source, Spot, Viewer};
 use glam::Vec3;
@@ -20,6 +26,11 @@ use glam::Vec3;
 pub(super) const TINY: f32 = f32::MIN_POSITIVE / f32::EPSILON;
 /// Lights prepared once per call; more lights are prepared per block.
 pub(super) const PREPARED: usize = 16;
+/// `2³⁰`: the largest colour, reflectance, attenuation coefficient or per-sample factor
+/// the vector loop takes (see the module docs); three such products stay below `2⁹⁰·16`.
+pub(super) const BIG: f32 = 1_073_741_824.0;
+/// `2⁶⁰`: the largest coordinate of a light, eye or direction the vector loop takes.
+const FAR: f32 = 1.152_921_5e18;
 
 /// A light's three colour weights (see the [module docs](self)).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -33,6 +44,9 @@ pub(super) struct Weights {
 }
 
 impl Weights {
+    /// No light.
+    pub(super) const ZERO: Weights = Weights { ambient: Rgb::BLACK, diffuse: Rgb::BLACK, specular: Rgb::BLACK };
+
     /// Every weight scaled by `f` (a uniform attenuation × spot factor).
     pub(super) fn scaled(self, f: f32) -> Weights {
         let f = Rgb::splat(f);
@@ -54,7 +68,6 @@ pub(super) enum Prepared {
 
 /// The scene as the batch loops read it.
 #[derive(Debug)]
-#[allow(dead_code, reason = "`lighting` is read by the rare-sample path, `two_sided` once `Lighting` has the mode")]
 pub(super) struct Scene<'a> {
     /// The scene as given: the reference the rare samples are shaded with.
     pub(super) lighting: Lighting<'a>,
@@ -71,8 +84,10 @@ pub(super) struct Scene<'a> {
     pub(super) phong: bool,
     /// Light the back with the flipped normal where `N·V < 0` (see the module docs).
     pub(super) two_sided: bool,
-    /// All lights directional (and prepared), viewer infinite: `L`, `V`, `H` uniform.
-    pub(super) uniform: bool,
+    /// Two-sided with a back material: back-facing samples take the per-sample path.
+    pub(super) back_material: bool,
+    /// The scene is in the vector loop's range (see the module docs).
+    pub(super) ordinary: bool,
 }
 
 /// `(s, 1/‖s‖)` such that `N·normalize(s) = (N·s')·inv`, rescaled when `‖s‖²` would
@@ -92,8 +107,49 @@ fn half_vector(s: Vec3) -> (Vec3, f32) {
 
 /// The three weights of `light` on `material` (see the module docs).
 fn weights(light: &Light, material: &Material) -> Weights {
-    let c = light.color();
-    Weights { ambient: Rgb::BLACK, diffuse: c * material.diffuse(), specular: c * material.specular() }
+    Weights {
+        ambient: light.ambient() * material.ambient(),
+        diffuse: light.diffuse() * material.diffuse(),
+        specular: light.specular() * material.specular(),
+    }
+}
+
+/// `|x| ≤ m` for every channel (false for NaN).
+fn within(c: Rgb, m: f32) -> bool {
+    c.abs().max_channel() <= m && !c.is_nan()
+}
+
+/// `|x| ≤ m` for every component (false for NaN).
+fn within3(v: Vec3, m: f32) -> bool {
+    v.abs().max_element() <= m && !v.is_nan()
+}
+
+/// The scene is in the vector loop's range (see the module docs).
+fn ordinary(lighting: &Lighting<'_>, material: &Material) -> bool {
+    let m_ok =
+        |m: &Material| [m.ambient(), m.diffuse(), m.specular(), m.emission()].into_iter().all(|c| within(c, BIG));
+    let viewer_ok = match lighting.viewer() {
+        Viewer::Infinite(v) | Viewer::Local(v) => within3(v, FAR),
+    };
+    let light_ok = |l: &Light| {
+        let a = l.attenuation();
+        let at = match l.source() {
+            Source::Directional { to_light } => within3(to_light, FAR),
+            // Without distance terms the factor is 1/kc for every sample.
+            Source::Point { position } => {
+                within3(position, FAR) && (a.linear != 0.0 || a.quadratic != 0.0 || 1.0 / a.constant <= BIG)
+            }
+        };
+        let spot_ok = l.spot().is_none_or(|s| within3(s.direction(), FAR) && s.exponent() <= BIG);
+        at && spot_ok
+            && [l.ambient(), l.diffuse(), l.specular()].into_iter().all(|c| within(c, BIG))
+            && [a.constant, a.linear, a.quadratic].into_iter().all(|k| (0.0..=BIG).contains(&k))
+    };
+    within(lighting.ambient(), BIG)
+        && viewer_ok
+        && m_ok(material)
+        && lighting.back_material().is_none_or(m_ok)
+        && lighting.lights().iter().all(light_ok)
 }
 
 /// `light` prepared for `viewer` and `material`.
@@ -140,10 +196,9 @@ impl<'a> Scene<'a> {
             light_ambient: lights.iter().any(|l| weights(l, material).ambient != Rgb::BLACK),
             specular_on: material.specular() != Rgb::BLACK && v_defined,
             phong: material.lobe() == crate::Lobe::Phong,
-            two_sided: false,
-            uniform: matches!(viewer, Viewer::Infinite(_))
-                && lights.len() <= PREPARED
-                && lights.iter().all(|l| matches!(l.source(), Source::Directional { .. })),
+            two_sided: lighting.two_sided(),
+            back_material: lighting.two_sided() && lighting.back_material().is_some(),
+            ordinary: ordinary(lighting, material),
         }
     }
 

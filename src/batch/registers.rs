@@ -1,0 +1,717 @@
+//! The batch path's vector loop, for every scene: directional and point lights, spot cones,
+//! an infinite or a local viewer, both lobes, two-sided lighting, per-sample albedo. Written
+//! once over the [`Isa`] vocabulary and compiled for AVX-512 (16 lanes), AVX2 + FMA (8 lanes)
+//! and plain lane arrays ([`Portable`](super::isa::Portable), vectorised by the compiler for
+//! any target).
+//!
+//! Why by hand: an auto-vectorised loop over lane arrays kept values on the stack between
+//! steps and ran the power's squarings as one serial chain per block (`perf annotate`).
+//! Here every value stays in a register, `U` registers of samples go through each iteration
+//! so that their dependency chains overlap, and the work per sample is cut:
+//! - `1/√x` (for `‖N‖`, `‖p_light − p‖`, `‖eye − p‖`, `‖L + V‖`) is the hardware's approximate
+//!   reciprocal square root and **one** Newton step `y ← y·(3/2 − (x/2)·y²)`, which squares
+//!   the relative error: `vrsqrt14ps` (≤ 2⁻¹⁴) leaves (3/2)·2⁻²⁸ ≈ 5.6e-9 plus rounding,
+//!   about 1 ulp; `vrsqrtps` (≤ 1.5·2⁻¹²) leaves 3.4·2⁻²⁴ ≈ 2.0e-7, about 2–3 ulp. The
+//!   portable form starts from the classic bit-level guess (≤ 3.4e-2) and takes three steps
+//!   (1.8e-3, 4.6e-6, then rounding: a few ulp);
+//! - `N` itself is never normalised: `N̂·X = (N·X)·(1/‖N‖)` for every `X`; Phong's
+//!   `R·V = 2(N̂·L)(N̂·V) − L·V` without forming `R`; with two-sided lighting the sign of
+//!   `N̂·V` is folded into `1/‖N‖`;
+//! - a point light costs `L = d·(1/‖d‖)`, `dist = ‖d‖²·(1/‖d‖)` and one division
+//!   `1/(kc + dist·(kl + dist·kq))`, or nothing per sample without distance terms (`1/kc`
+//!   is folded into the light's weights); a spot cone costs a dot product, a compare and its
+//!   `c^e` by [`PolyWide`] (0.63 ulp, as `powf`);
+//! - each light carries `wa`, `wd`, `ws` (see [`scene`](super::scene)); without albedo the
+//!   sum starts from the ambient term and is the output, so there is no final pass;
+//! - the [`Integer`](crate::power::Integer) and [`IntegerWide`](crate::power::IntegerWide)
+//!   kernels are inlined as vector code (found through the hidden
+//!   [`PowerKernel::shape`]); every other kernel runs its own `pow_block` on the lanes.
+//!
+//! **The rare cases are not on this path.** A sample goes to the per-sample path
+//! ([`rare`](super::rare), the scalar reference itself) when its normal's `‖N‖²` is not in
+//! `[2⁻¹⁰³, ∞)`, when `‖eye − p‖²`, `‖p_light − p‖²` or `‖L + V‖²` is not (NaN or overflowing
+//! positions, a sample at the eye or at a light, `L = −V`), when a per-sample factor
+//! (attenuation × spot) exceeds [`BIG`] = 2³⁰, when two-sided lighting meets
+//! `|N̂·V| < 2⁻²⁰` (the side is decided there) or a back-facing sample with a back material,
+//! and, with albedo, when an output channel is not below 2¹⁰⁰ in magnitude. A whole scene
+//! outside [`Scene::ordinary`]'s range goes there too. In the range kept, every value is
+//! finite and no product can overflow, on this path or the scalar one, so the two agree in
+//! class and differ only by rounding (the bound in the [batch docs](super)).
+//!
+//! The tail of a slice is padded to a whole iteration and goes through the same code, so each
+//! sample's result depends on its own inputs only, never on where a slice is split
+//! (`tests/threads.rs` checks that bit for bit).
+
+#![allow(clippy::needless_range_loop, reason = "the loops over U index several register arrays in step")]
+
+use glam::Vec3;
+
+use super::isa::{Body, Isa};
+use super::rare;
+use super::scene::{BIG, PREPARED, Prepared, Scene, TINY, Weights, prepare};
+use super::{Samples, Soa3, SoaRgb, SoaRgbMut};
+use crate::Viewer;
+use crate::power::{PolyWide, PowerKernel, Shape};
+
+/// The largest number of samples per iteration (`W·U`), for the tail's buffers.
+const MAX_STEP: usize = 32;
+
+/// From this many samples (1.5 MB in and out) the outputs are aligned to cache lines first:
+/// measured on 64 M samples, 0.95–1.01× the `memcpy` floor aligned against 1.20–1.29×
+/// unaligned (two A/B pairs); in-cache tiles gain nothing from it.
+const STREAMING: usize = 1 << 16;
+
+/// Two-sided lighting decides the side by the sign of `N̂·V`; below this magnitude the
+/// rounding of the two paths could decide differently, so the sample goes to the scalar one.
+const EDGE: f32 = 1.0 / 1_048_576.0;
+
+/// With albedo, outputs from this magnitude on are redone by the scalar path (whose
+/// products may overflow where these fused ones did not).
+const LARGE_OUT: f32 = 1.267_650_6e30;
+
+/// Which power the loop inlines (a const parameter, so each loop is compiled for one).
+const POW_INTEGER: u8 = 0;
+const POW_INTEGER_WIDE: u8 = 1;
+const POW_OPAQUE: u8 = 2;
+
+/// One light as the loop reads it.
+#[derive(Clone, Copy, Debug)]
+struct Lamp {
+    /// A point light (else directional).
+    point: bool,
+    /// Directional: `L` (unit). Point: the light's position.
+    l: [f32; 3],
+    /// Directional with an infinite viewer: `H` (unit; 0 where `L = −V`) and `L·V`.
+    h: Option<([f32; 3], f32)>,
+    /// Point light with distance terms: `(kc, kl, kq)`.
+    att: Option<[f32; 3]>,
+    /// Point light in a cone: axis `D`, `cos(cutoff)` and `c^e`.
+    spot: Option<([f32; 3], f32, PolyWide)>,
+    /// The weights, with any uniform factor (a directional light's spot, `1/kc`) folded in.
+    w: Weights,
+}
+
+/// The loop's form of a prepared light (`None`: it contributes nothing).
+fn lamp(p: &Prepared, viewer: Viewer) -> Option<Lamp> {
+    match *p {
+        Prepared::Off => None,
+        Prepared::Directional { l, w, half } => {
+            let v = match viewer {
+                Viewer::Infinite(v) => Some(v),
+                Viewer::Local(_) => None,
+            };
+            let h = half.zip(v).map(|((s, inv), v)| ((s * inv).into(), l.dot(v)));
+            Some(Lamp { point: false, l: l.into(), h, att: None, spot: None, w })
+        }
+        Prepared::Point { at, w, attenuation: a, spot } => {
+            let distance = a.linear != 0.0 || a.quadratic != 0.0;
+            let w = if distance { w } else { w.scaled(1.0 / a.constant) };
+            Some(Lamp {
+                point: true,
+                l: at.into(),
+                h: None,
+                att: distance.then_some([a.constant, a.linear, a.quadratic]),
+                spot: spot.map(|s| (s.direction().into(), s.cos_cutoff, PolyWide::new(s.exponent()))),
+                w,
+            })
+        }
+    }
+}
+
+/// What every block reads: the lights and the material, as broadcast scalars.
+struct Ctx<'d> {
+    lamps: &'d [Lamp],
+    /// The scene's lights beyond the [`PREPARED`] first, prepared per iteration.
+    more: &'d [crate::Light],
+    ambient: [f32; 3],
+    light_ambient: bool,
+    specular_on: bool,
+    phong: bool,
+    /// `Some(eye)` for a local viewer.
+    eye: Option<[f32; 3]>,
+    /// `V` for an infinite viewer.
+    v: [f32; 3],
+    two_sided: bool,
+    back_material: bool,
+    pw: (u32, f32),
+}
+
+/// Shades `scene` with `kernel`, `U` registers of samples per iteration, on a CPU that has
+/// `I` (the token proves it). Lengths are checked by the caller.
+pub(super) fn shade<I: Isa, const U: usize, K: PowerKernel>(
+    isa: I,
+    scene: &Scene<'_>,
+    kernel: &K,
+    samples: Samples<'_>,
+    mut out: SoaRgbMut<'_>,
+) {
+    const { assert!(I::W * U <= MAX_STEP && (I::W * U).is_multiple_of(16), "whole 16-lane blocks per iteration") };
+    if !scene.ordinary {
+        rare::all(scene, kernel, &samples, &mut out);
+        return;
+    }
+    if samples.diffuse.is_some() || samples.specular.is_some() {
+        by_shape::<I, U, K, true>(isa, scene, kernel, samples, out);
+    } else {
+        by_shape::<I, U, K, false>(isa, scene, kernel, samples, out);
+    }
+}
+
+/// [`shade`] for the kernel's [`Shape`], with per-sample albedo (`A`) or without.
+#[inline(always)]
+fn by_shape<I: Isa, const U: usize, K: PowerKernel, const A: bool>(
+    isa: I,
+    scene: &Scene<'_>,
+    kernel: &K,
+    samples: Samples<'_>,
+    out: SoaRgbMut<'_>,
+) {
+    match kernel.shape() {
+        Shape::Integer { n, below } => run::<I, U, K, POW_INTEGER, A>(isa, scene, kernel, (n, below), samples, out),
+        Shape::IntegerWide { n, below } => {
+            run::<I, U, K, POW_INTEGER_WIDE, A>(isa, scene, kernel, (n, below), samples, out);
+        }
+        _ => run::<I, U, K, POW_OPAQUE, A>(isa, scene, kernel, (0, 0.0), samples, out),
+    }
+}
+
+/// `x·d` summed over three components, `d` broadcast.
+#[inline(always)]
+fn dot<I: Isa>(isa: I, x: I::F, y: I::F, z: I::F, d: [f32; 3]) -> I::F {
+    isa.fmadd(x, isa.splat(d[0]), isa.fmadd(y, isa.splat(d[1]), isa.mul(z, isa.splat(d[2]))))
+}
+
+/// `a·b` summed over three components, both per lane.
+#[inline(always)]
+fn dot3<I: Isa>(isa: I, a: [I::F; 3], b: [I::F; 3]) -> I::F {
+    isa.fmadd(a[0], b[0], isa.fmadd(a[1], b[1], isa.mul(a[2], b[2])))
+}
+
+/// `1/√x`: the approximation and one Newton step (see the module docs for the error).
+#[inline(always)]
+fn rsqrt<I: Isa>(isa: I, x: I::F) -> I::F {
+    let y = isa.rsqrt_approx(x);
+    let h = isa.mul(x, isa.splat(0.5));
+    isa.mul(y, isa.fnmadd(isa.mul(h, y), y, isa.splat(1.5)))
+}
+
+/// Bit `i` set where lane `i` of `x` is in `[TINY, ∞)` (false for NaN).
+#[inline(always)]
+fn ordinary_len2<I: Isa>(isa: I, x: I::F) -> u32 {
+    isa.bits(isa.and(isa.ge(x, isa.splat(TINY)), isa.lt(x, isa.splat(f32::INFINITY))))
+}
+
+/// `x^n` for every element by repeated squaring over the bits of `n`, with `mul` the
+/// element's product (one register, or a pair of f64 registers); the multiplication by 1 for
+/// the lowest set bit is skipped. `None` for `n = 0`.
+#[inline(always)]
+fn square_and_multiply<T: Copy, const U: usize>(mut x: [T; U], n: u32, mul: impl Fn(T, T) -> T) -> Option<[T; U]> {
+    let mut acc: Option<[T; U]> = None;
+    let mut m = n;
+    while m != 0 {
+        if m & 1 != 0 {
+            acc = Some(match acc {
+                None => x,
+                Some(mut a) => {
+                    for u in 0..U {
+                        a[u] = mul(a[u], x[u]);
+                    }
+                    a
+                }
+            });
+        }
+        m >>= 1;
+        if m != 0 {
+            for u in 0..U {
+                x[u] = mul(x[u], x[u]);
+            }
+        }
+    }
+    acc
+}
+
+/// A kernel's own block code on the lanes, one 16-lane block at a time (one AVX-512
+/// register, two AVX2 ones, one portable one): `W·U` is a multiple of 16 for all, so every
+/// move is fixed-size.
+#[inline(always)]
+fn opaque<I: Isa, const U: usize, K: PowerKernel>(isa: I, kernel: &K, x: [I::F; U]) -> [I::F; U] {
+    let per = 16 / I::W;
+    let mut r = x;
+    for g in 0..U / per {
+        let mut b = [0.0_f32; 16];
+        for j in 0..per {
+            isa.store(&mut b[j * I::W..], x[g * per + j]);
+        }
+        if I::FMA {
+            kernel.pow_block::<true>(&mut b);
+        } else {
+            kernel.pow_block::<false>(&mut b);
+        }
+        for j in 0..per {
+            r[g * per + j] = isa.load(&b[j * I::W..]);
+        }
+    }
+    r
+}
+
+/// `clamp(x, 0, 1)^n` for the kernel selected by `P` (finite `x`).
+#[inline(always)]
+fn pow<I: Isa, const U: usize, K: PowerKernel, const P: u8>(
+    isa: I,
+    kernel: &K,
+    (n, below): (u32, f32),
+    x: [I::F; U],
+) -> [I::F; U] {
+    if P == POW_OPAQUE {
+        return opaque::<I, U, K>(isa, kernel, x);
+    }
+    // Clamp and flush in one: x ≥ below (> 0 for n > 0) → min(x, 1), else 0. For n = 0,
+    // below = 0 and the result is 1 whatever the base.
+    let mut c = x;
+    for u in 0..U {
+        c[u] = isa.keep(isa.ge(x[u], isa.splat(below)), isa.min(x[u], isa.splat(1.0)));
+    }
+    if P == POW_INTEGER {
+        return square_and_multiply(c, n, |a, b| isa.mul(a, b)).unwrap_or([isa.splat(1.0); U]);
+    }
+    // f64: each register widened to two, squared and multiplied, rounded once.
+    let mut wide = [isa.widen(c[0]); U];
+    for u in 0..U {
+        wide[u] = isa.widen(c[u]);
+    }
+    match square_and_multiply(wide, n, |a, b| [isa.mul_d(a[0], b[0]), isa.mul_d(a[1], b[1])]) {
+        Some(p) => {
+            for u in 0..U {
+                c[u] = isa.narrow(p[u]);
+            }
+            c
+        }
+        None => [isa.splat(1.0); U], // n = 0
+    }
+}
+
+/// The per-sample inputs of one iteration, in registers.
+struct Regs<I: Isa, const U: usize> {
+    n: [[I::F; U]; 3],
+    p: [[I::F; U]; 3],
+    albedo: [[[I::F; U]; 3]; 2],
+}
+
+/// Shades `U` registers of samples: the RGB registers, and per register a mask of the lanes
+/// this loop kept (see the module docs); the other lanes hold garbage and are redone by the
+/// caller. Each lane's result depends on that lane's inputs alone.
+#[inline(always)]
+fn block<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool>(
+    isa: I,
+    ctx: &Ctx<'_>,
+    scene: &Scene<'_>,
+    kernel: &K,
+    r: &Regs<I, U>,
+) -> ([[I::F; U]; 3], [u32; U]) {
+    let zero = isa.splat(0.0);
+    let one = isa.splat(1.0);
+    let [nx, ny, nz] = r.n;
+    let mut inv = [zero; U];
+    let mut fine = [0; U];
+    for u in 0..U {
+        let l2 = isa.fmadd(nx[u], nx[u], isa.fmadd(ny[u], ny[u], isa.mul(nz[u], nz[u])));
+        fine[u] = ordinary_len2(isa, l2);
+        inv[u] = rsqrt(isa, l2);
+    }
+    // V per lane (a local viewer) or broadcast.
+    let mut v = [[isa.splat(ctx.v[0]); U], [isa.splat(ctx.v[1]); U], [isa.splat(ctx.v[2]); U]];
+    if let Some(eye) = ctx.eye {
+        for u in 0..U {
+            let d = [0, 1, 2].map(|c| isa.sub(isa.splat(eye[c]), r.p[c][u]));
+            let d2 = dot3(isa, d, d);
+            fine[u] &= ordinary_len2(isa, d2);
+            let rv = rsqrt(isa, d2);
+            for c in 0..3 {
+                v[c][u] = isa.mul(d[c], rv);
+            }
+        }
+    }
+    let v_at = |u: usize| [v[0][u], v[1][u], v[2][u]];
+    let mut ndv = [zero; U];
+    if ctx.two_sided || (ctx.specular_on && ctx.phong) {
+        for u in 0..U {
+            ndv[u] = isa.mul(dot3(isa, [nx[u], ny[u], nz[u]], v_at(u)), inv[u]);
+        }
+    }
+    if ctx.two_sided {
+        for u in 0..U {
+            // The side is the sign of N̂·V, folded into 1/‖N‖ (so into every N̂·X below).
+            let back = isa.lt(ndv[u], zero);
+            fine[u] &= isa.bits(isa.ge(isa.abs(ndv[u]), isa.splat(EDGE)));
+            if ctx.back_material {
+                fine[u] &= !isa.bits(back);
+            }
+            let s = isa.select(back, isa.splat(-1.0), one);
+            inv[u] = isa.mul(inv[u], s);
+            ndv[u] = isa.abs(ndv[u]);
+        }
+    }
+    let amb = [0, 1, 2].map(|c| [isa.splat(ctx.ambient[c]); U]);
+    // Without albedo the sums start from the ambient term and are the output.
+    let mut diff = if A { [[zero; U]; 3] } else { amb };
+    let mut spec = [[zero; U]; 3];
+    let mut lamb = [[zero; U]; 3];
+    let mut extra = [None; 1];
+    let count = ctx.lamps.len() + ctx.more.len();
+    for idx in 0..count {
+        let lp = if idx < ctx.lamps.len() {
+            ctx.lamps[idx]
+        } else {
+            extra[0] = lamp(&prepare(&ctx.more[idx - ctx.lamps.len()], scene.viewer, &scene.material), scene.viewer);
+            match extra[0] {
+                Some(l) => l,
+                None => continue,
+            }
+        };
+        let mut ndl = [zero; U];
+        let mut base = [zero; U];
+        // The per-sample factor (attenuation × spot), where there is one.
+        let mut f = [one; U];
+        let per_sample_f = lp.att.is_some() || lp.spot.is_some();
+        if lp.point {
+            let mut l = [[zero; U]; 3];
+            for u in 0..U {
+                let d = [0, 1, 2].map(|c| isa.sub(isa.splat(lp.l[c]), r.p[c][u]));
+                let d2 = dot3(isa, d, d);
+                fine[u] &= ordinary_len2(isa, d2);
+                let rl = rsqrt(isa, d2);
+                for c in 0..3 {
+                    l[c][u] = isa.mul(d[c], rl);
+                }
+                if let Some([kc, kl, kq]) = lp.att {
+                    let dist = isa.mul(d2, rl);
+                    let den = isa.fmadd(dist, isa.fmadd(dist, isa.splat(kq), isa.splat(kl)), isa.splat(kc));
+                    f[u] = isa.div(one, den);
+                }
+            }
+            if let Some((axis, cos_cut, cone)) = lp.spot {
+                let mut c = [zero; U];
+                for u in 0..U {
+                    // c = (−L)·D
+                    c[u] = isa.sub(zero, dot(isa, l[0][u], l[1][u], l[2][u], axis));
+                }
+                let pc = opaque::<I, U, PolyWide>(isa, &cone, c);
+                for u in 0..U {
+                    let inside = isa.and(isa.ge(c[u], isa.splat(cos_cut)), isa.gt(c[u], zero));
+                    f[u] = isa.mul(f[u], isa.keep(inside, pc[u]));
+                }
+            }
+            if per_sample_f {
+                for u in 0..U {
+                    fine[u] &= isa.bits(isa.le(f[u], isa.splat(BIG)));
+                }
+            }
+            for u in 0..U {
+                let lu = [l[0][u], l[1][u], l[2][u]];
+                ndl[u] = isa.mul(dot3(isa, [nx[u], ny[u], nz[u]], lu), inv[u]);
+                if ctx.specular_on {
+                    base[u] = if ctx.phong {
+                        isa.fmsub(isa.mul(ndl[u], isa.splat(2.0)), ndv[u], dot3(isa, lu, v_at(u)))
+                    } else {
+                        let s = [0, 1, 2].map(|c| isa.add(lu[c], v[c][u]));
+                        let s2 = dot3(isa, s, s);
+                        fine[u] &= isa.bits(isa.ge(s2, isa.splat(TINY)));
+                        isa.mul(isa.mul(dot3(isa, [nx[u], ny[u], nz[u]], s), inv[u]), rsqrt(isa, s2))
+                    };
+                }
+            }
+        } else {
+            for u in 0..U {
+                ndl[u] = isa.mul(dot(isa, nx[u], ny[u], nz[u], lp.l), inv[u]);
+                if ctx.specular_on {
+                    base[u] = match (lp.h, ctx.phong) {
+                        (Some((_, lv)), true) => isa.fmsub(isa.mul(ndl[u], isa.splat(2.0)), ndv[u], isa.splat(lv)),
+                        (Some((h, _)), false) => isa.mul(dot(isa, nx[u], ny[u], nz[u], h), inv[u]),
+                        (None, true) => {
+                            let lv = dot(isa, v[0][u], v[1][u], v[2][u], lp.l);
+                            isa.fmsub(isa.mul(ndl[u], isa.splat(2.0)), ndv[u], lv)
+                        }
+                        (None, false) => {
+                            let s = [0, 1, 2].map(|c| isa.add(isa.splat(lp.l[c]), v[c][u]));
+                            let s2 = dot3(isa, s, s);
+                            fine[u] &= isa.bits(isa.ge(s2, isa.splat(TINY)));
+                            isa.mul(isa.mul(dot3(isa, [nx[u], ny[u], nz[u]], s), inv[u]), rsqrt(isa, s2))
+                        }
+                    };
+                }
+            }
+        }
+        let (wa, wd, ws) = (rgb(lp.w.ambient), rgb(lp.w.diffuse), rgb(lp.w.specular));
+        for u in 0..U {
+            let mut c = isa.min(isa.max(ndl[u], zero), one);
+            if per_sample_f {
+                c = isa.mul(f[u], c);
+            }
+            for ch in 0..3 {
+                diff[ch][u] = isa.fmadd(isa.splat(wd[ch]), c, diff[ch][u]);
+            }
+            if ctx.light_ambient {
+                // Not gated by N·L (OpenGL: a light's ambient term has no N·L factor).
+                for ch in 0..3 {
+                    lamb[ch][u] = isa.fmadd(isa.splat(wa[ch]), f[u], lamb[ch][u]);
+                }
+            }
+        }
+        if ctx.specular_on {
+            let p = pow::<I, U, K, P>(isa, kernel, ctx.pw, base);
+            for u in 0..U {
+                // The gate: no highlight where N·L ≤ 0.
+                let mut p = isa.keep(isa.gt(ndl[u], zero), p[u]);
+                if per_sample_f {
+                    p = isa.mul(f[u], p);
+                }
+                let acc = if A { &mut spec } else { &mut diff };
+                for ch in 0..3 {
+                    acc[ch][u] = isa.fmadd(isa.splat(ws[ch]), p, acc[ch][u]);
+                }
+            }
+        }
+    }
+    let mut o = diff;
+    for c in 0..3 {
+        for u in 0..U {
+            if ctx.light_ambient {
+                o[c][u] = isa.add(o[c][u], lamb[c][u]);
+            }
+            if A {
+                let s = isa.fmadd(spec[c][u], r.albedo[1][c][u], isa.fmadd(diff[c][u], r.albedo[0][c][u], amb[c][u]));
+                o[c][u] = if ctx.light_ambient { isa.add(s, lamb[c][u]) } else { s };
+                fine[u] &= isa.bits(isa.lt(isa.abs(o[c][u]), isa.splat(LARGE_OUT)));
+            }
+        }
+    }
+    (o, fine)
+}
+
+fn rgb(c: crate::Rgb) -> [f32; 3] {
+    [c.r, c.g, c.b]
+}
+
+/// The sub-slices `at..at + len` of the inputs and outputs.
+fn part<'a>(s: Samples<'a>, out: &'a mut SoaRgbMut<'_>, at: usize, len: usize) -> (Samples<'a>, SoaRgbMut<'a>) {
+    let r = at..at + len;
+    (s.slice(r.clone()), SoaRgbMut { r: &mut out.r[r.clone()], g: &mut out.g[r.clone()], b: &mut out.b[r] })
+}
+
+/// Prepares the lights once, then runs the loop over the whole iterations and the padded tail.
+#[inline(always)]
+fn run<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool>(
+    isa: I,
+    scene: &Scene<'_>,
+    kernel: &K,
+    pw: (u32, f32),
+    samples: Samples<'_>,
+    mut out: SoaRgbMut<'_>,
+) {
+    let (eye, v) = match scene.viewer {
+        Viewer::Infinite(v) => (None, v),
+        Viewer::Local(e) => (Some(e.into()), Vec3::ZERO),
+    };
+    let off = Lamp { point: false, l: [0.0; 3], h: None, att: None, spot: None, w: Weights::ZERO };
+    let mut lamps = [off; PREPARED];
+    let mut count = 0;
+    let mut ambient = scene.ambient;
+    for p in scene.prepared.iter().take(scene.lights.len()) {
+        if let Some(l) = lamp(p, scene.viewer) {
+            if !l.point && scene.light_ambient {
+                // A directional light's ambient part is the same for every sample.
+                ambient += l.w.ambient;
+            }
+            lamps[count] = l;
+            count += 1;
+        }
+    }
+    // A directional light's ambient part is in `ambient`; only point lights' per sample.
+    let light_ambient =
+        scene.light_ambient && scene.lights.iter().any(|l| matches!(l.source(), crate::Source::Point { .. }));
+    for l in &mut lamps[..count] {
+        if !l.point {
+            l.w.ambient = crate::Rgb::BLACK;
+        }
+    }
+    let ctx = Ctx {
+        lamps: &lamps[..count],
+        more: scene.lights.get(PREPARED..).unwrap_or(&[]),
+        ambient: rgb(ambient),
+        light_ambient,
+        specular_on: scene.specular_on,
+        phong: scene.phong,
+        eye,
+        v: v.into(),
+        two_sided: scene.two_sided,
+        back_material: scene.back_material,
+        pw,
+    };
+    let step = I::W * U;
+    let total = out.r.len();
+    // Slices too long to stay in cache: peel samples until the red output starts on a
+    // 64-byte line (the three outputs of one allocation pattern usually share the offset),
+    // so that whole-register stores fill whole cache lines on their way to memory.
+    let head = if total >= STREAMING { ((16 - (out.r.as_ptr() as usize / 4) % 16) % 16).min(total) } else { 0 };
+    padded::<I, U, K, P, A>(isa, &ctx, scene, kernel, samples, &mut out, 0, head);
+    let full = head + (total - head) / step * step;
+    let (s, o) = part(samples, &mut out, head, full - head);
+    isa.vectorize(Steps::<I, U, K, P, A> { isa, ctx: &ctx, scene, kernel, samples: s, out: o, tail: false });
+    padded::<I, U, K, P, A>(isa, &ctx, scene, kernel, samples, &mut out, full, total - full);
+}
+
+/// The `len < W·U` samples at `at` through the same code, padded with N = +z, position
+/// (0, 0, 0) and albedo 1; padding lanes that the loop would not keep are never redone (only
+/// the first `len` are).
+#[inline(always)]
+#[allow(clippy::too_many_arguments, reason = "the loop's state")]
+fn padded<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool>(
+    isa: I,
+    ctx: &Ctx<'_>,
+    scene: &Scene<'_>,
+    kernel: &K,
+    samples: Samples<'_>,
+    out: &mut SoaRgbMut<'_>,
+    at: usize,
+    len: usize,
+) {
+    if len == 0 {
+        return;
+    }
+    let step = I::W * U;
+    let r = at..at + len;
+    let fill = |s: Soa3<'_>, pad: [f32; 3]| {
+        let mut a = [[pad[0]; MAX_STEP], [pad[1]; MAX_STEP], [pad[2]; MAX_STEP]];
+        a[0][..len].copy_from_slice(&s.x[r.clone()]);
+        a[1][..len].copy_from_slice(&s.y[r.clone()]);
+        a[2][..len].copy_from_slice(&s.z[r.clone()]);
+        a
+    };
+    let n = fill(samples.normals, [0.0, 0.0, 1.0]);
+    let p = samples.positions.map(|p| fill(p, [0.0; 3]));
+    let ad = samples.diffuse.map(|c| fill(as_soa3(c), [1.0; 3]));
+    let asp = samples.specular.map(|c| fill(as_soa3(c), [1.0; 3]));
+    let padded = Samples {
+        normals: soa(&n, step),
+        positions: p.as_ref().map(|a| soa(a, step)),
+        diffuse: ad.as_ref().map(|a| col(a, step)),
+        specular: asp.as_ref().map(|a| col(a, step)),
+    };
+    let [mut rr, mut g, mut b] = [[0.0_f32; MAX_STEP]; 3];
+    let o = SoaRgbMut { r: &mut rr[..step], g: &mut g[..step], b: &mut b[..step] };
+    let fine = isa.vectorize(Steps::<I, U, K, P, A> { isa, ctx, scene, kernel, samples: padded, out: o, tail: true });
+    out.r[r.clone()].copy_from_slice(&rr[..len]);
+    out.g[r.clone()].copy_from_slice(&g[..len]);
+    out.b[r].copy_from_slice(&b[..len]);
+    if let Some(fine) = fine {
+        let (s, mut o) = part(samples, out, at, len);
+        rare::redo(scene, kernel, &s, &mut o, 0, len, &fine, I::W);
+    }
+}
+
+fn as_soa3(c: SoaRgb<'_>) -> Soa3<'_> {
+    Soa3 { x: c.r, y: c.g, z: c.b }
+}
+
+fn soa(a: &[[f32; MAX_STEP]; 3], len: usize) -> Soa3<'_> {
+    Soa3 { x: &a[0][..len], y: &a[1][..len], z: &a[2][..len] }
+}
+
+fn col(a: &[[f32; MAX_STEP]; 3], len: usize) -> SoaRgb<'_> {
+    SoaRgb { r: &a[0][..len], g: &a[1][..len], b: &a[2][..len] }
+}
+
+/// One call of [`whole_steps`], run by the token's `vectorize` with the features enabled
+/// (everything it calls is `#[inline(always)]`; each `(I, U, K, P, A)` gets one copy of the
+/// loop).
+struct Steps<'a, 'c, 's, 'o, I, const U: usize, K, const P: u8, const A: bool> {
+    isa: I,
+    ctx: &'a Ctx<'c>,
+    scene: &'a Scene<'c>,
+    kernel: &'a K,
+    samples: Samples<'s>,
+    out: SoaRgbMut<'o>,
+    /// A single padded iteration (the tail), whose mask goes back to the caller.
+    tail: bool,
+}
+
+impl<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool> Body for Steps<'_, '_, '_, '_, I, U, K, P, A> {
+    /// For a single iteration (the padded tail): its mask, if any lane was not kept; the
+    /// whole-iteration loop redoes its own.
+    type Output = Option<[u32; MAX_STEP]>;
+    #[inline(always)]
+    fn call(self) -> Self::Output {
+        whole_steps::<I, U, K, P, A>(self.isa, self.ctx, self.scene, self.kernel, self.samples, self.out, self.tail)
+    }
+}
+
+/// `W` values of `c` at `i`, or 1 where `c` is not given.
+#[inline(always)]
+fn load_or_one<I: Isa>(isa: I, c: Option<&[f32]>, i: usize) -> I::F {
+    match c {
+        Some(c) => isa.load(&c[i..]),
+        None => isa.splat(1.0),
+    }
+}
+
+/// The loop over a multiple of `W·U` samples. Lanes not kept are redone by the per-sample
+/// path, except for a single iteration (the padded tail), whose mask is returned for the
+/// caller to redo only its real samples.
+#[inline(always)]
+fn whole_steps<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool>(
+    isa: I,
+    ctx: &Ctx<'_>,
+    scene: &Scene<'_>,
+    kernel: &K,
+    samples: Samples<'_>,
+    out: SoaRgbMut<'_>,
+    tail: bool,
+) -> Option<[u32; MAX_STEP]> {
+    let zero = isa.splat(0.0);
+    let step = I::W * U;
+    let all = if I::W == 32 { u32::MAX } else { (1 << I::W) - 1 };
+    // All slices cut to one length, so the compiler can drop the bounds checks.
+    let len = out.r.len();
+    let samples = samples.slice(0..len);
+    let (normals, positions) = (samples.normals, samples.positions);
+    let mut out = SoaRgbMut { r: &mut out.r[..len], g: &mut out.g[..len], b: &mut out.b[..len] };
+    let mut at = 0;
+    while at + step <= len {
+        let mut r = Regs::<I, U> { n: [[zero; U]; 3], p: [[zero; U]; 3], albedo: [[[zero; U]; 3]; 2] };
+        for u in 0..U {
+            let i = at + u * I::W;
+            r.n[0][u] = isa.load(&normals.x[i..]);
+            r.n[1][u] = isa.load(&normals.y[i..]);
+            r.n[2][u] = isa.load(&normals.z[i..]);
+            if let Some(p) = positions {
+                r.p[0][u] = isa.load(&p.x[i..]);
+                r.p[1][u] = isa.load(&p.y[i..]);
+                r.p[2][u] = isa.load(&p.z[i..]);
+            }
+            if A {
+                for (a, given) in r.albedo.iter_mut().zip([samples.diffuse, samples.specular]) {
+                    a[0][u] = load_or_one(isa, given.map(|c| c.r), i);
+                    a[1][u] = load_or_one(isa, given.map(|c| c.g), i);
+                    a[2][u] = load_or_one(isa, given.map(|c| c.b), i);
+                }
+            }
+        }
+        let (o, fine) = block::<I, U, K, P, A>(isa, ctx, scene, kernel, &r);
+        for u in 0..U {
+            let i = at + u * I::W;
+            isa.store(&mut out.r[i..], o[0][u]);
+            isa.store(&mut out.g[i..], o[1][u]);
+            isa.store(&mut out.b[i..], o[2][u]);
+        }
+        if fine != [all; U] {
+            if tail {
+                let mut m = [0; MAX_STEP];
+                m[..U].copy_from_slice(&fine);
+                return Some(m);
+            }
+            rare::redo(scene, kernel, &samples, &mut out, at, step, &fine, I::W);
+        }
+        at += step;
+    }
+    None
+}
