@@ -28,14 +28,36 @@ impl Rng {
 
 fn light(rng: &mut Rng) -> Light {
     let color = Rgb::new(rng.next(), rng.next(), rng.next());
-    match (rng.next() * 4.0) as u32 {
+    let l = match (rng.next() * 5.0) as u32 {
         0 | 1 => Light::directional(rng.vec(), color),
         2 => Light::point(rng.vec() * 4.0, color).with_attenuation(1.0, 0.2 * rng.next(), 0.1 * rng.next()).unwrap(),
+        3 => Light::point(rng.vec() * 4.0, color)
+            .with_attenuation(1.0, 0.2 * rng.next(), 0.1 * rng.next())
+            .unwrap()
+            .with_spot(rng.vec(), 0.3 + rng.next(), 16.0 * rng.next())
+            .unwrap(),
         _ => Light::point(rng.vec() * 4.0, color).with_spot(rng.vec(), 0.3 + rng.next(), 4.0 * rng.next()).unwrap(),
+    };
+    // Half of the lights with OpenGL's three colours (an ambient part among them).
+    if rng.next() < 0.5 {
+        l.with_ambient(Rgb::new(rng.next(), rng.next(), rng.next()) * 0.3)
+            .with_diffuse(Rgb::new(rng.next(), rng.next(), rng.next()))
+            .with_specular(Rgb::new(rng.next(), rng.next(), rng.next()))
+    } else {
+        l
     }
 }
 
+/// The part of the agreement bound that comes from the lobe's base: the two paths' bases
+/// differ by at most `2⁻²⁰` (absolute), which `x^n` turns into `n·2⁻²⁰` for `n ≥ 1`
+/// (`|aⁿ − bⁿ| ≤ n·|a − b|` on [0, 1]) and into `2^(−20·n)` for `n < 1`
+/// (`|aⁿ − bⁿ| ≤ |a − b|ⁿ`: `xⁿ` is ill-conditioned near 0 there). As in `src/batch/mod.rs`.
+fn base_term(n: f32) -> f32 {
+    if n >= 1.0 { (n + 1.0) * 2f32.powi(-20) } else { 2f32.powf(-20.0 * n) + 2f32.powi(-20) }
+}
+
 struct Case {
+    two_sided: bool,
     lights: Vec<Light>,
     viewer: Viewer,
     material: Material,
@@ -58,7 +80,7 @@ fn case(rng: &mut Rng, n_lights: usize, lobe: Lobe, local: bool, shininess: f32,
             positions[c].push(p[c]);
         }
     }
-    Case { lights, viewer, material, normals, positions }
+    Case { two_sided: false, lights, viewer, material, normals, positions }
 }
 
 fn soa(v: &[Vec<f32>; 3]) -> Soa3<'_> {
@@ -69,8 +91,11 @@ fn soa_rgb(v: &[Vec<f32>; 3]) -> SoaRgb<'_> {
     SoaRgb { r: &v[0], g: &v[1], b: &v[2] }
 }
 
+/// `check_on` on every loop: the best one, the AVX2 one and the portable one.
 fn check(c: &Case, k: &Kernel) {
-    check_on(c, k, Loop::Auto);
+    for which in [Loop::Auto, Loop::Avx2, Loop::Portable] {
+        check_on(c, k, which);
+    }
 }
 
 /// `check` on a chosen loop; `false` if that loop is not available here (then nothing is
@@ -84,7 +109,7 @@ fn check_on(c: &Case, k: &Kernel, which: Loop) -> bool {
 /// `shade_parts_with` (albedo 1 where not given).
 fn check_albedo(c: &Case, k: &Kernel, which: Loop, ad: Option<&[Vec<f32>; 3]>, asp: Option<&[Vec<f32>; 3]>) -> bool {
     let len = c.normals[0].len();
-    let scene = Lighting::new(Rgb::splat(0.2), &c.lights, c.viewer);
+    let scene = Lighting::new(Rgb::splat(0.2), &c.lights, c.viewer).with_two_sided(c.two_sided);
     let (mut r, mut g, mut b) = (vec![0.0; len], vec![0.0; len], vec![0.0; len]);
     let samples = Samples {
         diffuse: ad.map(soa_rgb),
@@ -93,11 +118,11 @@ fn check_albedo(c: &Case, k: &Kernel, which: Loop, ad: Option<&[Vec<f32>; 3]>, a
     };
     let ran = shade_on(which, &scene, &c.material, k, samples, SoaRgbMut { r: &mut r, g: &mut g, b: &mut b }).unwrap();
     // Energy scale of the highlight: ks·Σ|colour| (factors ≤ 1 here).
-    let scale: f32 = c.lights.iter().map(|l| l.color().max_channel()).sum::<f32>() * 0.5 + 1.0;
+    let scale: f32 = c.lights.iter().map(|l| (l.diffuse() + l.specular()).max_channel()).sum::<f32>() * 0.5 + 1.0;
     let n = k.exponent();
     let kernel_err = k.error_bound().map_or(0.0, |e| e.relative);
-    // Kernel error (FMA or not, on either side) + the base's few-ulp difference times n.
-    let tol = scale * (2.0 * kernel_err + (n + 1.0) * 2f32.powi(-20)) + 1e-6;
+    // Kernel error (FMA or not, on either side) + the base's difference through x^n.
+    let tol = scale * (2.0 * kernel_err + base_term(n)) + 1e-6;
     let at = |v: Option<&[Vec<f32>; 3]>, i: usize| v.map_or(Rgb::WHITE, |v| Rgb::new(v[0][i], v[1][i], v[2][i]));
     for i in 0..len {
         let nn = Vec3::new(c.normals[0][i], c.normals[1][i], c.normals[2][i]);
@@ -153,10 +178,13 @@ fn batch_equals_scalar_for_every_kernel_lobe_and_viewer() {
     for (n_lights, len) in [(1, 37), (2, 16), (5, 33), (16, 21)] {
         for lobe in [Lobe::BlinnPhong, Lobe::Phong] {
             for local in [false, true] {
-                for shininess in [0.5, 5.0, 50.0, 1000.0] {
-                    let c = case(&mut rng, n_lights, lobe, local, shininess, len);
-                    for k in Kernel::every(shininess) {
-                        check(&c, &k);
+                for shininess in [0.25, 0.5, 5.0, 37.5, 50.0, 1000.0] {
+                    let mut c = case(&mut rng, n_lights, lobe, local, shininess, len);
+                    for two_sided in [false, true] {
+                        c.two_sided = two_sided;
+                        for k in Kernel::every(shininess) {
+                            check(&c, &k);
+                        }
                     }
                 }
             }

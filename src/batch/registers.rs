@@ -61,8 +61,10 @@ const MAX_STEP: usize = 32;
 /// unaligned (two A/B pairs); in-cache tiles gain nothing from it.
 const STREAMING: usize = 1 << 16;
 
-/// Two-sided lighting decides the side by the sign of `N̂·V`; below this magnitude the
-/// rounding of the two paths could decide differently, so the sample goes to the scalar one.
+/// Where a decision is taken on a rounded value (the side by the sign of `N̂·V`, the
+/// highlight's gate by the sign of `N̂·L`, a spot cone by `c ≥ cos(cutoff)`), values closer
+/// than this to the threshold could be decided differently by the two paths' rounding, so
+/// the sample goes to the scalar one.
 const EDGE: f32 = 1.0 / 1_048_576.0;
 
 /// With albedo, outputs from this magnitude on are redone by the scalar path (whose
@@ -399,6 +401,8 @@ fn block<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool>(
                 for u in 0..U {
                     let inside = isa.and(isa.ge(c[u], isa.splat(cos_cut)), isa.gt(c[u], zero));
                     f[u] = isa.mul(f[u], isa.keep(inside, pc[u]));
+                    // At the cone's edge the two paths' rounding may decide differently.
+                    fine[u] &= isa.bits(isa.ge(isa.abs(isa.sub(c[u], isa.splat(cos_cut))), isa.splat(EDGE)));
                 }
             }
             if per_sample_f {
@@ -460,6 +464,9 @@ fn block<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool>(
         if ctx.specular_on {
             let p = pow::<I, U, K, P>(isa, kernel, ctx.pw, base);
             for u in 0..U {
+                // At the gate's edge (N̂·L ≈ 0) the two paths' rounding may decide
+                // differently, and the highlight need not be small there.
+                fine[u] &= isa.bits(isa.ge(isa.abs(ndl[u]), isa.splat(EDGE)));
                 // The gate: no highlight where N·L ≤ 0.
                 let mut p = isa.keep(isa.gt(ndl[u], zero), p[u]);
                 if per_sample_f {
