@@ -7,8 +7,9 @@
 //! - validated constructors accept exactly the documented values and name the bad field;
 //! - a finite scene (colours ≥ 0) with a unit normal never shades to NaN;
 //! - kernels stay in [0, 1]; the chooser answers Phong shading for a NaN tolerance;
-//! - batch: length mismatch is an error that writes nothing, and the result of a slice
-//!   equals the results of its pieces, bit for bit, however it is split.
+//! - batch: length mismatch is an error that writes nothing, the result of a slice
+//!   equals the results of its pieces, bit for bit, however it is split, and every output
+//!   channel has the scalar `shade_with`'s class (NaN, ±∞, finite).
 #![no_main]
 
 use arbitrary::{Result, Unstructured};
@@ -256,6 +257,19 @@ fn batches(u: &mut Unstructured<'_>) -> Result<()> {
                 batch::shade_kernel(&scene, &m, &k, Samples { positions: p, ..Samples::new(n) }, SoaRgbMut { r: &mut r, g: &mut g, b: &mut b }).unwrap();
                 (r, g, b)
             };
+            // Sample by sample, the scalar reference's class (NaN, ±∞, finite) on every
+            // channel: `shade_with` at the unit normal (f64-normalised, zero stays zero).
+            for i in 0..len {
+                let n = glam::Vec3::new(nx[i], ny[i], nz[i]).as_dvec3();
+                let len_n = n.length();
+                let unit = if len_n == 0.0 { Vec3::ZERO } else { (n / len_n).as_vec3() };
+                let p = positions.map_or(Vec3::ZERO, |p| Vec3::new(p.x[i], p.y[i], p.z[i]));
+                let want = scene.shade_with(&k, &m, p, unit);
+                let class = |x: f32| (x.is_nan(), x.is_infinite() && x > 0.0, x.is_infinite() && x < 0.0);
+                for (w, o) in [(want.r, r[i]), (want.g, g[i]), (want.b, b[i])] {
+                    assert_eq!(class(w), class(o), "sample {i}: batch {o}, scalar {w}");
+                }
+            }
             let (a, c) = (piece(0, split), piece(split, len));
             let join = |x: &[f32], y: &[f32]| [x, y].concat().iter().map(|v| v.to_bits()).collect::<Vec<_>>();
             let bits = |x: &[f32]| x.iter().map(|v| v.to_bits()).collect::<Vec<_>>();

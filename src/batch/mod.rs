@@ -3,37 +3,54 @@
 //! The same illumination equation as [`Lighting::shade`] (the reflection *model*; the
 //! *shading scheme* that produces the normals, e.g. Phong shading's interpolated normals,
 //! is the caller's), evaluated for slices of samples with a chosen power kernel from
-//! [`power`](crate::power):
+//! [`power`](crate::power) (OpenGL 2.1 §2.14.1, per light `i`):
 //!
-//! `I = ke + Ia ⊙ ka + Σᵢ fᵢ·Iᵢ ⊙ (kd·max(N·Lᵢ, 0) + ks·k(baseᵢ))`
+//! `I = ke + Ia ⊙ ka + Σᵢ fᵢ·(Iaᵢ ⊙ ka + max(N·Lᵢ, 0)·Idᵢ ⊙ kd ⊙ A_d + gᵢ·Isᵢ ⊙ ks ⊙ A_s·k(baseᵢ))`
 //!
-//! - Inputs: normals as three `f32` slices `x`, `y`, `z` ([`Soa3`]), **not necessarily
-//!   unit** (interpolated normals are normalised here; a zero normal is unlit); positions
-//!   likewise, needed only for point lights or a [`Viewer::Local`](crate::Viewer).
+//! - Inputs ([`Samples`]): normals as three `f32` slices `x`, `y`, `z` ([`Soa3`]), **not
+//!   necessarily unit** (normalised here; a zero normal is unlit); positions likewise,
+//!   needed only for point lights or a [`Viewer::Local`](crate::Viewer); optionally
+//!   per-sample diffuse and specular colours `A_d`, `A_s` ([`SoaRgb`], 1 when not given).
 //! - Output: linear RGB into three `f32` slices ([`SoaRgbMut`]), unclamped, as `shade`.
-//! - Any number of lights (tested 1 to 16), both lobes, every kernel.
+//! - Any number of lights (tested 1 to 20), directional, point and spot, any mix; infinite
+//!   and local viewers; both lobes; two-sided lighting ([`Lighting::with_two_sided`]);
+//!   every kernel.
 //!
-//! Samples go through in blocks of [`LANES`](crate::power::LANES) = 16 with branch-free
-//! per-lane code that the compiler vectorises. With `std`, the CPU is detected at run time
-//! (AVX-512, AVX2+FMA, or the portable baseline) by `multiversion`, so a default build
-//! (no `-C target-cpu`) runs AVX-512 code on a CPU that has it. Without `std` the
-//! features enabled at compile time are used. Scenes whose lights are all directional and
-//! whose viewer is infinite (the common "sun and camera far away" case, where `L`, `V` and
-//! `H` are the same for every sample) take a hand-written loop of AVX-512 or AVX2 + FMA
-//! intrinsics instead (safe code, `src/batch/uniform.rs`), 3–5× faster than the
-//! auto-vectorised one. See `docs/performance.md` for measurements.
+//! One hand-written vector loop shades every scene (`src/batch/registers.rs`, safe code):
+//! AVX-512 or AVX2 + FMA intrinsics where the CPU has them (detected at run time with
+//! `std`, so a default build runs AVX-512 on a CPU that has it), else the same loop over
+//! lane arrays that the compiler vectorises (`multiversion` compiles it per target). See
+//! `docs/performance.md` for measurements.
 //!
 //! # Agreement with the scalar path
-//! Each sample equals `lighting.shade_with(kernel, material, p, n/‖n‖)` up to rounding:
-//! `1/‖n‖` comes from a bit-level guess and three Newton steps, or in the hand-written loop
-//! from the hardware's approximate reciprocal square root and one Newton step (a few ulp either way, much cheaper than `sqrt` and a
-//! division); when `L` and `V` are the same for all samples (directional lights, infinite
-//! viewer) `N·H` is `(N·(L+V))·(1/‖L+V‖)` with the reciprocal taken once per light (the
-//! hand-written loop scales `N·L`, `N·H` and `N·V` by `1/‖n‖` instead of normalising `n`, and
-//! forms Phong's `R·V` as `2(N·L)(N·V) − L·V`); sums use FMA where the CPU has it. Each of these moves the lobe's base by a
-//! few ulp, which `x^n` amplifies by `n`. `tests/batch_matches_scalar.rs` checks that the
-//! difference stays within twice the kernel's stated error plus `(n + 1)·2⁻²⁰` (relative to
-//! the light's energy).
+//! The reference for sample `i` is `parts = lighting.shade_parts_with(kernel, material, pᵢ,
+//! n̂ᵢ)` with `n̂ᵢ = nᵢ/‖nᵢ‖` (computed in f64 and rounded once; zero stays zero; a NaN or
+//! infinite component gives NaN), and `refᵢ = parts.ambient + A_d ⊙ parts.diffuse + A_s ⊙
+//! parts.specular` (products with `∞·0 → 0`), which is `shade_with` itself without albedo.
+//!
+//! - **Class.** Every output channel has the reference's class: NaN, +∞, −∞ or finite, on
+//!   every loop and for every input bit pattern. The loop keeps only samples in a range
+//!   where both paths are provably finite (see `src/batch/registers.rs`: ordinary normals,
+//!   differences, factors and scene values, and no decision taken within 2⁻²⁰ of its
+//!   threshold); every other sample is shaded by the reference itself, one at a time, on a
+//!   cold path (`src/batch/rare.rs`), so it gets the reference's bits.
+//! - **Value.** Where the loop shades a sample, each channel differs from the reference by
+//!   at most `E·(2·ε_k + β(n) + e_spot·2⁻²⁰ + 2⁻¹⁶)`, where `E = |parts.ambient| + Σᵢ fᵢ·(|Iaᵢ ⊙
+//!   ka| + |Idᵢ ⊙ kd ⊙ A_d| + |Isᵢ ⊙ ks ⊙ A_s|)` is the energy at the sample, `ε_k` the kernel's
+//!   stated relative error, `e_spot` the largest spot exponent, and `β(n)` the lobe base's
+//!   difference through `x^n`: the bases differ by at most 2⁻²⁰ (absolute), so
+//!   `β(n) = (n + 1)·2⁻²⁰` for `n ≥ 1` (`|aⁿ − bⁿ| ≤ n·|a − b|` on [0, 1]) and
+//!   `β(n) = 2^(−20·n) + 2⁻²⁰` for `n < 1` (`|aⁿ − bⁿ| ≤ |a − b|ⁿ`: `xⁿ` is ill-conditioned near
+//!   0 there; at `n = 0.25` that is 3.1e-2 of the energy, where `x^n` itself moves from
+//!   0 to 0.03 between `x = 0` and `x = 2⁻²⁰`).
+//!
+//! Where the rounding comes from: `1/‖X‖` is the hardware's approximate reciprocal square
+//! root and one Newton step (a few ulp; the portable loop: a bit-level guess and three
+//! steps); `N` is never normalised (`N̂·X = (N·X)·(1/‖N‖)`), Phong's `R·V` is
+//! `2(N̂·L)(N̂·V) − L·V`, `H` is uniform per directional light with an infinite viewer, the
+//! light's colours are multiplied by the reflectances once per call, and sums use FMA where
+//! the CPU has it. `tests/batch_matches_scalar.rs` checks the bound on realistic scenes,
+//! `tests/batch_contract.rs` class and bound over arbitrary bits, on every loop.
 
 // Top-down: the entry points here, then the prepared scene, the choice of loop, the loop
 // and its per-sample path, then the instruction sets the loop is written over.
@@ -42,7 +59,7 @@ mod rare;
 mod registers;
 mod scene;
 mod simd;
-#[cfg(target_arch = "x86_64")]
+#[cfg(all(target_arch = "x86_64", feature = "simd"))]
 mod x86;
 
 use crate::power::{Kernel, PowerKernel, Precision};

@@ -1,12 +1,12 @@
-//! Which loop runs: the CPU detected at run time (`std`) or the features enabled at compile
+//! Which loop runs (the intrinsics need the default `simd` feature): the CPU detected at run time (`std`) or the features enabled at compile
 //! time (no `std`), and [`Loop`](super::Loop)'s choice for tests and benchmarks.
 //!
 //! - AVX-512 (`pulp::x86::V4`, 16 lanes) or AVX2 + FMA (`V3`, 8 lanes): the hand-written
 //!   [`registers`](super::registers) loop on intrinsics, two registers of samples per
 //!   iteration on both (measured best; see `docs/performance.md`);
 //! - anything else (and [`Loop::Portable`](super::Loop::Portable)): the same loop over
-//!   [`Portable`] lane arrays, compiled by `multiversion` for AVX-512, AVX2 + FMA, NEON and
-//!   the baseline and vectorised by the compiler.
+//!   [`Portable`] lane arrays, vectorised by the compiler (for NEON on aarch64 through
+//!   `multiversion`, for the build's own target features elsewhere).
 
 use crate::power::PowerKernel;
 
@@ -15,14 +15,18 @@ use super::registers;
 use super::scene::Scene;
 use super::{Loop, Samples, SoaRgbMut};
 
-/// The portable loop compiled per CPU target, chosen at run time with `std`.
-#[multiversion::multiversion(targets(
-    "x86_64+avx512f+avx512vl+avx512dq+avx512bw+avx2+fma+bmi1+bmi2+lzcnt+popcnt",
-    "x86_64+avx2+fma+bmi1+bmi2+lzcnt+popcnt",
-    "aarch64+neon",
-))]
+/// The portable loop, for CPUs without the hand-written loop's instruction sets: compiled
+/// per target by `multiversion` where that helps (NEON on aarch64, chosen at run time with
+/// `std`); on x86-64 every CPU with AVX2 + FMA runs the intrinsics loop, so the portable one
+/// is compiled once, for the build's own features (one copy per kernel keeps build times
+/// down: the loop is large and inlined whole).
+#[cfg_attr(feature = "simd", multiversion::multiversion(targets("aarch64+neon")))]
 fn dispatch<K: PowerKernel>(scene: &Scene<'_>, kernel: &K, samples: Samples<'_>, out: SoaRgbMut<'_>) {
-    if multiversion::target::target_cfg_f!(target_feature = "fma") {
+    #[cfg(feature = "simd")]
+    let fma = multiversion::target::target_cfg_f!(target_feature = "fma");
+    #[cfg(not(feature = "simd"))]
+    let fma = cfg!(target_feature = "fma");
+    if fma {
         registers::shade::<_, 1, K>(Portable::<true>, scene, kernel, samples, out);
     } else {
         registers::shade::<_, 1, K>(Portable::<false>, scene, kernel, samples, out);
@@ -38,7 +42,7 @@ pub(super) fn run<K: PowerKernel>(
     samples: Samples<'_>,
     out: SoaRgbMut<'_>,
 ) -> bool {
-    #[cfg(target_arch = "x86_64")]
+    #[cfg(all(target_arch = "x86_64", feature = "simd"))]
     if which != Loop::Portable {
         if which == Loop::Auto
             && let Some(v4) = pulp::x86::V4::try_new()

@@ -211,6 +211,7 @@ pub fn pow_slice<K: PowerKernel>(kernel: &K, xs: &mut [f32]) {
     pow_slice_dispatch(kernel, xs);
 }
 
+#[cfg(feature = "simd")]
 #[multiversion::multiversion(targets(
     "x86_64+avx512f+avx512vl+avx512dq+avx512bw+avx2+fma+bmi1+bmi2+lzcnt+popcnt",
     "x86_64+avx2+fma+bmi1+bmi2+lzcnt+popcnt",
@@ -222,6 +223,12 @@ fn pow_slice_dispatch<K: PowerKernel>(kernel: &K, xs: &mut [f32]) {
     } else {
         pow_slice_blocks::<K, false>(kernel, xs);
     }
+}
+
+/// Without the `simd` feature: the build's own target features.
+#[cfg(not(feature = "simd"))]
+fn pow_slice_dispatch<K: PowerKernel>(kernel: &K, xs: &mut [f32]) {
+    pow_slice_blocks::<K, { cfg!(target_feature = "fma") }>(kernel, xs);
 }
 
 #[inline(always)]
