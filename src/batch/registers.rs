@@ -29,14 +29,17 @@
 //!
 //! **The rare cases are not on this path.** A sample goes to the per-sample path
 //! ([`rare`](super::rare), the scalar reference itself) when its normal's `‖N‖²` is not in
-//! `[2⁻¹⁰³, ∞)`, when `‖eye − p‖²`, `‖p_light − p‖²` or `‖L + V‖²` is not (NaN or overflowing
-//! positions, a sample at the eye or at a light, `L = −V`), when a per-sample factor
-//! (attenuation × spot) exceeds [`BIG`] = 2³⁰, when two-sided lighting meets
-//! `|N̂·V| < 2⁻²⁰` (the side is decided there) or a back-facing sample with a back material,
-//! and, with albedo, when an output channel is not below 2¹⁰⁰ in magnitude. A whole scene
-//! outside [`Scene::ordinary`]'s range goes there too. In the range kept, every value is
-//! finite and no product can overflow, on this path or the scalar one, so the two agree in
-//! class and differ only by rounding (the bound in the [batch docs](super)).
+//! `[2⁻¹⁰³, ∞)`; when `‖eye − p‖²` or `‖p_light − p‖²` is not (NaN or overflowing
+//! positions, a sample at the eye or at a light); when per-sample Blinn-Phong has
+//! `‖L + V‖ < 1/4` (`H` ill-conditioned); when a per-sample factor (attenuation × spot)
+//! exceeds [`BIG`] = 2³⁰; when a decision's value is within 2⁻²⁰ of its threshold (`N̂·V`
+//! for two-sided lighting, `N̂·L` for the highlight's gate, a spot's `c − cos(cutoff)`:
+//! there the two paths' rounding could decide apart); for a back-facing sample of a scene
+//! with a back material; and, with albedo, when an output channel is not below 2¹⁰⁰ in
+//! magnitude. A whole scene outside [`Scene::ordinary`]'s range goes there too. In the range
+//! kept, every value is finite and no product can overflow, on this path or the scalar one,
+//! so the two agree in class and differ only by rounding (the bound in the
+//! [batch docs](super)).
 //!
 //! The tail of a slice is padded to a whole iteration and goes through the same code, so each
 //! sample's result depends on its own inputs only, never on where a slice is split
@@ -66,6 +69,13 @@ const STREAMING: usize = 1 << 16;
 /// than this to the threshold could be decided differently by the two paths' rounding, so
 /// the sample goes to the scalar one.
 const EDGE: f32 = 1.0 / 1_048_576.0;
+
+/// `‖L + V‖²` below this (`L` and `V` more than ≈ 166° apart) leaves per-sample Blinn-Phong
+/// to the scalar path: `H = (L + V)/‖L + V‖` turns the two paths' few-ulp differences in
+/// `L` and `V` into `≈ 2⁻²²/‖L + V‖` in the base, which stays within the stated 2⁻²⁰ only
+/// for `‖L + V‖ ≥ 1/4`. (A uniform `H`, directional light and infinite viewer, is formed from
+/// the same `L + V` on both paths and needs no such limit.)
+const NEAR_OPPOSITE: f32 = 0.0625;
 
 /// With albedo, outputs from this magnitude on are redone by the scalar path (whose
 /// products may overflow where these fused ones did not).
@@ -419,7 +429,7 @@ fn block<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool>(
                     } else {
                         let s = [0, 1, 2].map(|c| isa.add(lu[c], v[c][u]));
                         let s2 = dot3(isa, s, s);
-                        fine[u] &= isa.bits(isa.ge(s2, isa.splat(TINY)));
+                        fine[u] &= isa.bits(isa.ge(s2, isa.splat(NEAR_OPPOSITE)));
                         isa.mul(isa.mul(dot3(isa, [nx[u], ny[u], nz[u]], s), inv[u]), rsqrt(isa, s2))
                     };
                 }
@@ -438,7 +448,7 @@ fn block<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool>(
                         (None, false) => {
                             let s = [0, 1, 2].map(|c| isa.add(isa.splat(lp.l[c]), v[c][u]));
                             let s2 = dot3(isa, s, s);
-                            fine[u] &= isa.bits(isa.ge(s2, isa.splat(TINY)));
+                            fine[u] &= isa.bits(isa.ge(s2, isa.splat(NEAR_OPPOSITE)));
                             isa.mul(isa.mul(dot3(isa, [nx[u], ny[u], nz[u]], s), inv[u]), rsqrt(isa, s2))
                         }
                     };
