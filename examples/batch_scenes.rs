@@ -96,7 +96,15 @@ fn main() {
                 if c.albedo {
                     s = s.with_diffuse(SoaRgb { r: &alb[0], g: &alb[1], b: &alb[2] });
                 }
-                shade_on(c.which, &scene, &m, &c.kernel, black_box(s), SoaRgbMut { r, g, b }).unwrap();
+                let o = SoaRgbMut { r, g, b };
+                // The concrete kernel (as `shade_kernel` does), so its shape is inlined.
+                match &c.kernel {
+                    Kernel::Integer(k) => shade_on(c.which, &scene, &m, k, black_box(s), o),
+                    Kernel::IntegerWide(k) => shade_on(c.which, &scene, &m, k, black_box(s), o),
+                    Kernel::PolyFast(k) => shade_on(c.which, &scene, &m, k, black_box(s), o),
+                    k => shade_on(c.which, &scene, &m, k, black_box(s), o),
+                }
+                .unwrap();
                 black_box(&out);
             }
             ts.push(start.elapsed().as_secs_f64() / (REPS * TILE) as f64 * 1e9);
