@@ -441,6 +441,8 @@ pub fn shade_on<K: PowerKernel>(
     if kernel.exponent() != material.shininess() {
         return Err(BatchError::ExponentMismatch { kernel: kernel.exponent(), shininess: material.shininess() });
     }
+    // Positions no light and no viewer reads are not loaded (the reference ignores them too).
+    let samples = if scene.needs_positions() { samples } else { Samples { positions: None, ..samples } };
     Ok(simd::run(which, &scene, kernel, samples, out))
 }
 
