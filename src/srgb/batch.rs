@@ -120,20 +120,26 @@ fn blocks<const CHANNELS: usize>(r: &[f32], g: &[f32], b: &[f32], alpha: u8, out
     }
 }
 
-#[multiversion::multiversion(targets(
-    "x86_64+avx512f+avx512vl+avx512dq+avx512bw+avx2+fma+bmi1+bmi2+lzcnt+popcnt",
-    "x86_64+avx2+fma+bmi1+bmi2+lzcnt+popcnt",
-    "aarch64+neon",
-))]
+#[cfg_attr(
+    feature = "simd",
+    multiversion::multiversion(targets(
+        "x86_64+avx512f+avx512vl+avx512dq+avx512bw+avx2+fma+bmi1+bmi2+lzcnt+popcnt",
+        "x86_64+avx2+fma+bmi1+bmi2+lzcnt+popcnt",
+        "aarch64+neon",
+    ))
+)]
 fn rgb8_dispatch(r: &[f32], g: &[f32], b: &[f32], out: &mut [u8]) {
     blocks::<3>(r, g, b, 0, out);
 }
 
-#[multiversion::multiversion(targets(
-    "x86_64+avx512f+avx512vl+avx512dq+avx512bw+avx2+fma+bmi1+bmi2+lzcnt+popcnt",
-    "x86_64+avx2+fma+bmi1+bmi2+lzcnt+popcnt",
-    "aarch64+neon",
-))]
+#[cfg_attr(
+    feature = "simd",
+    multiversion::multiversion(targets(
+        "x86_64+avx512f+avx512vl+avx512dq+avx512bw+avx2+fma+bmi1+bmi2+lzcnt+popcnt",
+        "x86_64+avx2+fma+bmi1+bmi2+lzcnt+popcnt",
+        "aarch64+neon",
+    ))
+)]
 fn rgba8_dispatch(r: &[f32], g: &[f32], b: &[f32], alpha: u8, out: &mut [u8]) {
     blocks::<4>(r, g, b, alpha, out);
 }
