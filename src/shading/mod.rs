@@ -22,6 +22,12 @@
 //! triangle, the cheapest scheme whose error against Phong shading stays within a
 //! tolerance; `docs/shading.md` derives its bound and measures it.
 //!
+//! **Spans.** [`Prepared::shade_span`] shades many samples of one prepared triangle in one
+//! call (barycentric weights in, linear RGB out, structure of arrays): flat shading fills,
+//! Gouraud interpolates its vertex colours, Phong shading interpolates normals and
+//! positions in chunks of [`SPAN_CHUNK`] and shades them through the [batch](crate::batch)
+//! path. That is how a rasteriser should call the schemes: per span, not per pixel.
+//!
 //! **Barycentric weights.** `bary = (w₀, w₁, w₂)` are the weights of the three vertices,
 //! summing to 1. A rasteriser interpolating in screen space must *perspective-correct*
 //! them first (interpolate `wᵢ/z` and `1/z` linearly, then divide), as GPUs do for every
@@ -54,6 +60,7 @@ mod flat;
 mod gouraud;
 mod phong_shading;
 mod scheme;
+mod span;
 mod triangle;
 
 pub use chooser::ErrorBounds;
@@ -61,4 +68,5 @@ pub use flat::Flat;
 pub use gouraud::Gouraud;
 pub use phong_shading::PhongShading;
 pub use scheme::{Prepared, Scheme};
+pub use span::SPAN_CHUNK;
 pub use triangle::Triangle;

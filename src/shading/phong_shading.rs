@@ -45,11 +45,11 @@ use glam::Vec3;
 /// ```
 #[derive(Clone, Copy, Debug)]
 pub struct PhongShading<'a> {
-    lighting: Lighting<'a>,
-    material: Material,
-    positions: [Vec3; 3],
-    normals: [Vec3; 3],
-    face: Vec3,
+    pub(super) lighting: Lighting<'a>,
+    pub(super) material: Material,
+    pub(super) positions: [Vec3; 3],
+    pub(super) normals: [Vec3; 3],
+    pub(super) face: Vec3,
 }
 
 impl<'a> PhongShading<'a> {

@@ -12,7 +12,7 @@ use glam::Vec3;
 /// rounding error of a few `f32::EPSILON` (≈ 1e-7) per component, so its direction is
 /// good to about `1e-7 / ‖m‖` rad. `‖m‖ ≥ 1e-4` keeps that under 1e-3 rad; below it the
 /// direction is noise (and at `‖m‖ = 0`, no direction at all).
-const CANCELLED: f32 = 1e-8;
+pub(super) const CANCELLED: f32 = 1e-8;
 
 /// A triangle: three positions and three vertex normals.
 ///

@@ -67,3 +67,14 @@ pub const SHADE_BASE_ABS: f64 = 2.0 * BASE_ABS;
 /// It is an *absolute* error: relative to a small `N·L` near the terminator it is large,
 /// so the diffuse bound is `kd·I·f·SHADE_DOT_ABS`, not a multiple of the diffuse value.
 pub const SHADE_DOT_ABS: f64 = DOT_ABS + 4.0 * U;
+
+/// The batch path against the scalar `shade_with` for one sample, the bound stated in
+/// `src/batch/mod.rs` (and checked by `tests/batch_matches_scalar.rs`), relative to the
+/// highlight's energy `scale` (`ks · Σ` light colour, plus 1 for the rest): twice the
+/// kernel's stated relative error (FMA or not, on either side), plus `(n + 1)·2⁻²⁰` for the
+/// few-ulp difference of the batch's `1/‖N‖` carried into a base that `xⁿ` amplifies by
+/// `n`, plus `10⁻⁶` absolute for the sum over lights. Shaded spans (`tests/span.rs`) hand
+/// their interpolated normals to the batch, so they inherit exactly this bound.
+pub fn batch_tolerance(scale: f32, n: f32, kernel_relative: f32) -> f32 {
+    scale * (2.0 * kernel_relative + (n + 1.0) * 2f32.powi(-20)) + 1e-6
+}
