@@ -69,6 +69,9 @@
 //!   out for std140/std430 shader buffers). Turns on `glam/bytemuck`.
 //! - `mint`: glam's own [`mint`](https://docs.rs/mint) conversions, so `mint::Vector3`
 //!   values from other crates convert to the `Vec3` this API takes with `.into()`.
+//! - `rayon`: `batch::par_shade` and `batch::par_shade_at`, the batch path split into
+//!   cache-sized chunks across `rayon`'s thread pool, bit-identical to the serial calls.
+//!   Turns on `std`.
 //!
 //! The crate is `#![no_std]` unless `std` is on, never allocates (lights come in as a
 //! slice), and contains no `unsafe` code.

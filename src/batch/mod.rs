@@ -37,12 +37,18 @@
 
 #[cfg(target_arch = "x86_64")]
 mod isa;
+#[cfg(feature = "rayon")]
+mod par;
 mod simd;
 #[cfg(target_arch = "x86_64")]
 mod uniform;
 
 use crate::power::{Kernel, PowerKernel, Precision};
 use crate::{Lighting, Material};
+
+#[cfg(feature = "rayon")]
+#[cfg_attr(docsrs, doc(cfg(feature = "rayon")))]
+pub use par::{PAR_CHUNK, par_shade, par_shade_at};
 
 /// Three `f32` slices holding the x, y and z components of a list of vectors
 /// (structure of arrays). All three must have the same length.

@@ -1,0 +1,64 @@
+//! Criterion bench of `batch::par_shade` (the `rayon` feature) against the serial
+//! `batch::shade` on 2²⁰ samples, in the batch scenario's uniform scene (sun, infinite eye)
+//! and a local one (point light with attenuation, local eye), both at `Precision::Srgb8`.
+//!
+//! `cargo bench --features rayon --bench par`. Target (issue 11): ≥ 1.8× serial on 2 cores.
+
+use criterion::{Criterion, Throughput, criterion_group, criterion_main};
+use glam::Vec3;
+use phong::batch::{Soa3, SoaRgbMut, par_shade_at, shade_at};
+use phong::power::Precision;
+use phong::{Light, Lighting, Material, Rgb, Viewer};
+use std::hint::black_box;
+use std::time::Duration;
+
+const COUNT: usize = 1 << 20;
+
+fn bench(c: &mut Criterion) {
+    // Normals (u, v, 1) and positions (u, v, 0) on a 1024 × 1024 grid of [−1, 1]².
+    let mut n: [Vec<f32>; 3] = Default::default();
+    let mut p: [Vec<f32>; 3] = Default::default();
+    for i in 0..COUNT {
+        let (u, v) = ((i % 1024) as f32 / 1023.0 * 2.0 - 1.0, (i / 1024) as f32 / 1023.0 * 2.0 - 1.0);
+        for (k, x) in [u, v, 1.0].into_iter().enumerate() {
+            n[k].push(x);
+        }
+        for (k, x) in [u, v, 0.0].into_iter().enumerate() {
+            p[k].push(x);
+        }
+    }
+    let m = Material::new(Rgb::splat(0.2), Rgb::new(0.8, 0.1, 0.1), Rgb::splat(0.5), 50.0).unwrap();
+    let sun = [Light::directional(Vec3::ONE, Rgb::WHITE)];
+    let point = [Light::point(Vec3::new(1.0, 2.0, 3.0), Rgb::WHITE).with_attenuation(1.0, 0.1, 0.01).unwrap()];
+    let scenes = [
+        ("sun, infinite eye", Lighting::new(Rgb::splat(0.1), &sun, Viewer::Infinite(Vec3::Z))),
+        ("point light, local eye", Lighting::new(Rgb::splat(0.1), &point, Viewer::Local(Vec3::new(0.0, 0.0, 4.0)))),
+    ];
+    let normals = Soa3 { x: &n[0], y: &n[1], z: &n[2] };
+    let positions = Soa3 { x: &p[0], y: &p[1], z: &p[2] };
+    let mut out = [vec![0.0; COUNT], vec![0.0; COUNT], vec![0.0; COUNT]];
+    println!("rayon threads: {}", rayon::current_num_threads());
+    for (name, scene) in &scenes {
+        let mut g = c.benchmark_group(format!("par/2^20/{name}"));
+        g.throughput(Throughput::Elements(COUNT as u64));
+        g.warm_up_time(Duration::from_millis(500)).measurement_time(Duration::from_secs(3)).sample_size(20);
+        g.bench_function("serial shade_at", |b| {
+            b.iter(|| {
+                let [r, g, b] = &mut out;
+                shade_at(scene, &m, Precision::Srgb8, black_box(normals), Some(positions), SoaRgbMut { r, g, b })
+                    .unwrap();
+            })
+        });
+        g.bench_function("par_shade_at", |b| {
+            b.iter(|| {
+                let [r, g, b] = &mut out;
+                par_shade_at(scene, &m, Precision::Srgb8, black_box(normals), Some(positions), SoaRgbMut { r, g, b })
+                    .unwrap();
+            })
+        });
+        g.finish();
+    }
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);
