@@ -19,12 +19,12 @@ use std::time::Duration;
 
 const COUNT: usize = 4096;
 
-/// Barycentric weights of a 90 × 90 grid's points inside the triangle, first `COUNT`.
+/// Barycentric weights of a 91 × 91 grid's points inside the triangle, first `COUNT`.
 fn weights() -> [Vec<f32>; 3] {
     let mut w: [Vec<f32>; 3] = Default::default();
-    'grid: for i in 0..90 {
-        for j in 0..90 - i {
-            let (a, b) = (i as f32 / 90.0 + 0.005, j as f32 / 90.0 + 0.005);
+    'grid: for i in 0..91 {
+        for j in 0..91 - i {
+            let (a, b) = (i as f32 / 92.0 + 0.005, j as f32 / 92.0 + 0.005);
             for (c, v) in w.iter_mut().zip([1.0 - a - b, a, b]) {
                 c.push(v);
             }

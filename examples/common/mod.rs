@@ -5,6 +5,9 @@
 //!   perspective-correct barycentric coordinates, calling you back per pixel;
 //! - [`canvas`]: a linear-RGB framebuffer, box-filter downsampling (antialiasing), and
 //!   sRGB-encoded PNG output through the `png` crate;
+//! - [`visibility`]: the same rasteriser writing a visibility buffer (front triangle and
+//!   weights per pixel) for deferred shading;
+//! - [`frame`]: the frame benchmark's procedural scene and its two shading paths;
 //! - [`text`]: a system font for labels, drawn with `plotters` (optional: without a font
 //!   the images are the same, unlabelled).
 //!
@@ -14,6 +17,8 @@
 #![allow(dead_code, reason = "each example uses a different part of these helpers")]
 
 pub mod canvas;
+pub mod frame;
 pub mod mesh;
 pub mod raster;
 pub mod text;
+pub mod visibility;

@@ -155,21 +155,40 @@ fn gouraud([c0, c1, c2]: [Rgb; 3], bary: Soa3<'_>, out: SoaRgbMut<'_>) {
     }
 }
 
+/// Spans up to this long use buffers of this size instead of [`SPAN_CHUNK`]: zeroing the
+/// 6 KiB of the full-size buffers costs more than shading a few samples (most triangles
+/// of a detailed mesh cover a few dozen pixels).
+const SHORT: usize = 64;
+
 /// Phong shading: interpolate [`SPAN_CHUNK`] normals (and positions if needed) into stack
 /// buffers, then `shade` them through the batch.
 fn phong(
     p: &PhongShading<'_>,
     bary: Soa3<'_>,
     out: SoaRgbMut<'_>,
+    shade: impl FnMut(Soa3<'_>, Option<Soa3<'_>>, SoaRgbMut<'_>) -> Result<(), BatchError>,
+) -> Result<(), BatchError> {
+    if bary.x.len() <= SHORT {
+        phong_chunks::<SHORT>(p, bary, out, shade)
+    } else {
+        phong_chunks::<SPAN_CHUNK>(p, bary, out, shade)
+    }
+}
+
+/// [`phong`] with buffers of `N` samples.
+fn phong_chunks<const N: usize>(
+    p: &PhongShading<'_>,
+    bary: Soa3<'_>,
+    out: SoaRgbMut<'_>,
     mut shade: impl FnMut(Soa3<'_>, Option<Soa3<'_>>, SoaRgbMut<'_>) -> Result<(), BatchError>,
 ) -> Result<(), BatchError> {
     let with_positions = needs_positions(&p.lighting);
-    let mut n = [[0.0_f32; SPAN_CHUNK]; 3];
-    let mut q = [[0.0_f32; SPAN_CHUNK]; 3];
+    let mut n = [[0.0_f32; N]; 3];
+    let mut q = [[0.0_f32; N]; 3];
     let len = bary.x.len();
     let mut start = 0;
     while start < len {
-        let m = (len - start).min(SPAN_CHUNK);
+        let m = (len - start).min(N);
         let end = start + m;
         let w = [&bary.x[start..end], &bary.y[start..end], &bary.z[start..end]];
         let [nx, ny, nz] = &mut n;

@@ -1,0 +1,176 @@
+//! The frame benchmark: a 1280 × 720 frame of a 107 008-triangle procedural scene (20
+//! icospheres on a ground plane, six Blinn-Phong and Phong materials, a sun, four point
+//! lights, a spot and a local eye; see `examples/common/frame.rs`), rendered two ways from
+//! one visibility buffer:
+//! (a) per pixel `Lighting::shade` on the interpolated normal, then `Srgb8::from_linear`;
+//! (b) `Scheme::cheapest` per triangle, the triangle's pixels as one span through the batch
+//!     path, then the encode — single-threaded, and with `rayon` when built with
+//!     `--features rayon`.
+//!
+//! ```text
+//! cargo run --release --features rayon --example frame          # docs/img/frame.png + table
+//! cargo run --example frame -- --check                          # 320 × 180, error check (CI)
+//! cargo run --release --example frame -- --size 640x360 --rounds 3 --out /tmp/f.png
+//! ```
+//!
+//! Prints the best over the rounds of each stage's milliseconds (rounds interleave the
+//! paths), the speed-up of (b) over (a), and the error of (b) against (a), which is exact
+//! per-pixel Phong shading: the largest difference in 8-bit codes and the share of pixels
+//! that differ. `--check` fails (exit 1) if that error exceeds one code.
+
+#![allow(unreachable_pub, reason = "example modules: `pub` marks what a renderer copying them would export")]
+
+#[path = "common/mod.rs"]
+mod common;
+
+use common::frame::{self, Stages};
+use std::error::Error;
+use std::path::PathBuf;
+use std::time::Duration;
+
+struct Args {
+    width: u32,
+    height: u32,
+    rounds: usize,
+    check: bool,
+    out: Option<PathBuf>,
+}
+
+fn args() -> Result<Args, Box<dyn Error>> {
+    let mut a =
+        Args { width: 1280, height: 720, rounds: 5, check: false, out: Some(PathBuf::from("docs/img/frame.png")) };
+    let mut it = std::env::args().skip(1);
+    while let Some(arg) = it.next() {
+        match arg.as_str() {
+            "--check" => {
+                (a.width, a.height, a.rounds, a.check, a.out) = (320, 180, 1, true, None);
+            }
+            "--size" => {
+                let s = it.next().ok_or("--size WxH")?;
+                let (w, h) = s.split_once('x').ok_or("--size WxH")?;
+                (a.width, a.height) = (w.parse()?, h.parse()?);
+            }
+            "--rounds" => a.rounds = it.next().ok_or("--rounds N")?.parse()?,
+            "--out" => a.out = Some(PathBuf::from(it.next().ok_or("--out PATH")?)),
+            "--no-png" => a.out = None,
+            other => return Err(format!("unknown argument {other:?}").into()),
+        }
+    }
+    Ok(a)
+}
+
+/// The best (least disturbed) of the rounds: on a shared machine the other rounds measure
+/// the neighbours' load as much as this code.
+fn best(v: Vec<Duration>) -> f64 {
+    v.into_iter().min().unwrap_or_default().as_secs_f64() * 1e3
+}
+
+/// Per-stage best times over the rounds.
+fn medians(rounds: &[Stages]) -> [f64; 6] {
+    let m = |f: fn(&Stages) -> Duration| best(rounds.iter().map(f).collect());
+    [m(|s| s.raster), m(|s| s.sort), m(|s| s.choose), m(|s| s.shade), m(|s| s.encode), m(|s| s.shading())]
+}
+
+fn main() -> Result<(), Box<dyn Error>> {
+    let a = args()?;
+    let scene = frame::scene();
+    println!(
+        "scene: {} triangles, {} materials, {} lights, {}×{} pixels, {} rounds",
+        scene.mesh.triangles.len(),
+        scene.materials.len(),
+        scene.lights.len(),
+        a.width,
+        a.height,
+        a.rounds
+    );
+    let mut naive_rounds = Vec::new();
+    let mut crate_rounds = Vec::new();
+    #[cfg(feature = "rayon")]
+    let mut par_rounds = Vec::new();
+    let (mut reference, mut ours, mut schemes) = (Vec::new(), Vec::new(), [0; 3]);
+    #[cfg(feature = "rayon")]
+    let mut ours_par = Vec::new();
+    let mut covered = 0;
+    for _ in 0..a.rounds.max(1) {
+        let t = std::time::Instant::now();
+        let vis = frame::raster(&scene, a.width, a.height);
+        let raster = t.elapsed();
+        covered = vis.triangle.iter().filter(|&&t| t != common::visibility::EMPTY).count();
+        let mut s = Stages { raster, ..Stages::default() };
+        reference = frame::naive(&scene, &vis, &mut s);
+        naive_rounds.push(s);
+        let mut s = Stages { raster, ..Stages::default() };
+        (ours, schemes) = frame::crate_path(&scene, &vis, &mut s);
+        crate_rounds.push(s);
+        #[cfg(feature = "rayon")]
+        {
+            let mut s = Stages { raster, ..Stages::default() };
+            (ours_par, _) = frame::crate_path_par(&scene, &vis, &mut s);
+            par_rounds.push(s);
+        }
+    }
+    let pixels = (a.width * a.height) as usize;
+    let visible: usize = schemes.iter().sum();
+    println!(
+        "covered pixels: {covered} ({:.1} %); visible triangles: {visible} (flat {}, Gouraud {}, Phong {})",
+        100.0 * covered as f64 / pixels as f64,
+        schemes[0],
+        schemes[1],
+        schemes[2]
+    );
+    println!("\nms per frame (each stage: best of {} rounds)", a.rounds.max(1));
+    println!("| path | raster | sort | choose | shade | encode | after raster | total |");
+    println!("|---|---:|---:|---:|---:|---:|---:|---:|");
+    let row = |name: &str, m: [f64; 6]| {
+        println!(
+            "| {name} | {:.2} | {:.2} | {:.2} | {:.2} | {:.2} | {:.2} | {:.2} |",
+            m[0],
+            m[1],
+            m[2],
+            m[3],
+            m[4],
+            m[5],
+            m[0] + m[5]
+        );
+    };
+    let na = medians(&naive_rounds);
+    let cr = medians(&crate_rounds);
+    row("(a) naive: per-pixel `Lighting::shade` + `Srgb8::from_linear`", na);
+    row("(b) crate: `Scheme::cheapest` + spans, 1 thread", cr);
+    println!(
+        "\nspeed-up of (b) over (a): {:.1}× after raster (shading and encoding), {:.1}× with raster; \
+         shade stage alone {:.1}×",
+        na[5] / cr[5],
+        (na[0] + na[5]) / (cr[0] + cr[5]),
+        na[3] / (cr[1] + cr[2] + cr[3])
+    );
+    #[cfg(feature = "rayon")]
+    {
+        let pr = medians(&par_rounds);
+        row(&format!("(b) crate, rayon ({} threads)", rayon::current_num_threads()), pr);
+        println!("speed-up of (b, rayon) over (a): {:.1}× after raster", na[5] / pr[5]);
+        let (max, share) = frame::compare(&reference, &ours_par);
+        println!("(b, rayon) against (a): max {max} code(s), {share:.3} % of pixels differ");
+        if ours_par != ours {
+            return Err("the rayon path's bytes differ from the single-threaded path's".into());
+        }
+    }
+    let (max, share) = frame::compare(&reference, &ours);
+    println!(
+        "error of (b) against exact per-pixel Phong shading (a): max {max} code(s), {share:.3} % of pixels differ"
+    );
+    if let Some(path) = &a.out {
+        common::canvas::write_png(path, a.width, a.height, &ours)?;
+        println!("wrote {}", path.display());
+    }
+    if a.check {
+        if max > 1 {
+            return Err(format!("frame check: (b) is {max} codes from exact Phong shading (limit 1)").into());
+        }
+        if scene.mesh.triangles.len() < 100_000 || schemes.contains(&0) {
+            return Err(format!("frame check: scene too small or a scheme never chosen ({schemes:?})").into());
+        }
+        println!("frame check passed");
+    }
+    Ok(())
+}
