@@ -6,7 +6,7 @@
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use glam::Vec3;
-use phong::batch::{Soa3, SoaRgbMut, par_shade_at, shade_at};
+use phong::batch::{Samples, Soa3, SoaRgbMut, par_shade_at, shade_at};
 use phong::power::Precision;
 use phong::{Light, Lighting, Material, Rgb, Viewer};
 use std::hint::black_box;
@@ -36,6 +36,7 @@ fn bench(c: &mut Criterion) {
     ];
     let normals = Soa3 { x: &n[0], y: &n[1], z: &n[2] };
     let positions = Soa3 { x: &p[0], y: &p[1], z: &p[2] };
+    let samples = Samples::new(normals).with_positions(positions);
     let mut out = [vec![0.0; COUNT], vec![0.0; COUNT], vec![0.0; COUNT]];
     println!("rayon threads: {}", rayon::current_num_threads());
     for (name, scene) in &scenes {
@@ -45,15 +46,13 @@ fn bench(c: &mut Criterion) {
         g.bench_function("serial shade_at", |b| {
             b.iter(|| {
                 let [r, g, b] = &mut out;
-                shade_at(scene, &m, Precision::Srgb8, black_box(normals), Some(positions), SoaRgbMut { r, g, b })
-                    .unwrap();
+                shade_at(scene, &m, Precision::Srgb8, black_box(samples), SoaRgbMut { r, g, b }).unwrap();
             })
         });
         g.bench_function("par_shade_at", |b| {
             b.iter(|| {
                 let [r, g, b] = &mut out;
-                par_shade_at(scene, &m, Precision::Srgb8, black_box(normals), Some(positions), SoaRgbMut { r, g, b })
-                    .unwrap();
+                par_shade_at(scene, &m, Precision::Srgb8, black_box(samples), SoaRgbMut { r, g, b }).unwrap();
             })
         });
         g.finish();

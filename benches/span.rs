@@ -10,7 +10,7 @@
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use glam::Vec3;
-use phong::batch::{Soa3, SoaRgbMut, shade_at};
+use phong::batch::{Samples, Soa3, SoaRgbMut, shade_at};
 use phong::power::Precision;
 use phong::shading::{Scheme, Triangle};
 use phong::{Light, Lighting, Material, Rgb, Viewer};
@@ -73,7 +73,7 @@ fn bench(c: &mut Criterion) {
             g.bench_function(format!("{scheme:?}: span shade_span_at(Srgb8)"), |b| {
                 b.iter(|| {
                     let [r, g, b] = &mut out;
-                    p.shade_span_at(Precision::Srgb8, black_box(bary), SoaRgbMut { r, g, b }).unwrap();
+                    p.shade_span_at(Precision::Srgb8, black_box(bary).into(), SoaRgbMut { r, g, b }).unwrap();
                 })
             });
         }
@@ -95,8 +95,11 @@ fn bench(c: &mut Criterion) {
                     scene,
                     &m,
                     Precision::Srgb8,
-                    black_box(Soa3 { x: &n[0], y: &n[1], z: &n[2] }),
-                    Some(Soa3 { x: &q[0], y: &q[1], z: &q[2] }),
+                    Samples::new(black_box(Soa3 { x: &n[0], y: &n[1], z: &n[2] })).with_positions(Soa3 {
+                        x: &q[0],
+                        y: &q[1],
+                        z: &q[2],
+                    }),
                     SoaRgbMut { r, g, b },
                 )
                 .unwrap();

@@ -7,7 +7,7 @@
 #![cfg(feature = "rayon")]
 
 use glam::Vec3;
-use phong::batch::{BatchError, PAR_CHUNK, Soa3, SoaRgbMut, par_shade, par_shade_at, shade, shade_at};
+use phong::batch::{BatchError, PAR_CHUNK, Samples, Soa3, SoaRgb, SoaRgbMut, par_shade, par_shade_at, shade, shade_at};
 use phong::power::{Integer, PolyFast, Precision, Table};
 use phong::{Light, Lighting, Lobe, Material, Rgb, Viewer};
 
@@ -84,8 +84,9 @@ fn same_bits(what: &str, len: usize, f: impl Fn(bool, SoaRgbMut<'_>)) {
 #[test]
 fn par_shade_is_bit_identical_to_shade() {
     // 2¹⁶ + 5 samples take the serial path's streaming mode (aligned outputs) in one call.
-    let lengths = [0, 1, 17, PAR_CHUNK, PAR_CHUNK + 1, 3 * PAR_CHUNK + 17, (1 << 16) + 5];
+    let lengths = [0, 1, 17, PAR_CHUNK, PAR_CHUNK + 1, 3 * PAR_CHUNK + 17, 3 * PAR_CHUNK + 18, (1 << 16) + 5];
     let all = inputs(*lengths.iter().max().unwrap());
+    let albedo: Vec<Vec<f32>> = all[3..].iter().map(|c| c.iter().map(|x| x.abs() / 4.0).collect()).collect();
     for (name, lights, viewer) in scenes() {
         let scene = Lighting::new(Rgb::splat(0.1), &lights, viewer);
         for lobe in [Lobe::BlinnPhong, Lobe::Phong] {
@@ -94,31 +95,39 @@ fn par_shade_is_bit_identical_to_shade() {
             for &len in &lengths {
                 let n = Soa3 { x: &all[0][..len], y: &all[1][..len], z: &all[2][..len] };
                 let p = Soa3 { x: &all[3][..len], y: &all[4][..len], z: &all[5][..len] };
-                let what = format!("{name}, {lobe:?}");
+                // Per-sample albedo on half the runs (the positions' |components| as colours).
+                let a = SoaRgb { r: &albedo[0][..len], g: &albedo[1][..len], b: &albedo[2][..len] };
+                let samples = if len % 2 == 1 {
+                    Samples::new(n).with_positions(p).with_diffuse(a).with_specular(a)
+                } else {
+                    Samples::new(n).with_positions(p)
+                };
+                let what = format!("{name}, {lobe:?}, albedo {}", len % 2 == 1);
                 let k = Integer::new(50.0).unwrap();
                 same_bits(&format!("{what}, integer"), len, |par, out| {
                     let run = if par { par_shade::<Integer> } else { shade::<Integer> };
-                    run(&scene, &m, &k, n, Some(p), out).unwrap();
+                    run(&scene, &m, &k, samples, out).unwrap();
                 });
                 if len > 1 << 16 {
                     continue; // the other kernels: shorter slices, to keep the test quick
                 }
                 let k = PolyFast::new(37.5);
+                let m37 = Material::new(m.ambient(), m.diffuse(), m.specular(), 37.5).unwrap().with_lobe(lobe);
                 same_bits(&format!("{what}, poly-fast n = 37.5"), len, |par, out| {
                     let run = if par { par_shade::<PolyFast> } else { shade::<PolyFast> };
-                    run(&scene, &m, &k, n, Some(p), out).unwrap();
+                    run(&scene, &m37, &k, samples, out).unwrap();
                 });
                 let k = Table::new(50.0);
                 same_bits(&format!("{what}, table"), len, |par, out| {
                     let run = if par { par_shade::<Table> } else { shade::<Table> };
-                    run(&scene, &m, &k, n, Some(p), out).unwrap();
+                    run(&scene, &m, &k, samples, out).unwrap();
                 });
                 for precision in [Precision::Srgb8, Precision::F32Reference] {
                     same_bits(&format!("{what}, {precision:?}"), len, |par, out| {
                         let k = if par {
-                            par_shade_at(&scene, &m, precision, n, Some(p), out)
+                            par_shade_at(&scene, &m, precision, samples, out)
                         } else {
-                            shade_at(&scene, &m, precision, n, Some(p), out)
+                            shade_at(&scene, &m, precision, samples, out)
                         };
                         assert_eq!(k.unwrap(), precision.kernel(50.0));
                     });
@@ -140,13 +149,25 @@ fn par_shade_refuses_what_shade_refuses_and_writes_nothing() {
     let k = Integer::new(8.0).unwrap();
     let (mut r, mut g, mut b) = (vec![7.0; len], vec![7.0; len], vec![7.0; len]);
     // A point light needs positions.
-    let e = par_shade(&scene, &m, &k, n, None, SoaRgbMut { r: &mut r, g: &mut g, b: &mut b });
+    let e = par_shade(&scene, &m, &k, Samples::new(n), SoaRgbMut { r: &mut r, g: &mut g, b: &mut b });
     assert_eq!(e, Err(BatchError::PositionsRequired));
+    // A kernel for another exponent.
+    let other = Integer::new(9.0).unwrap();
+    let e =
+        par_shade(&scene, &m, &other, Samples::new(n).with_positions(n), SoaRgbMut { r: &mut r, g: &mut g, b: &mut b });
+    assert!(matches!(e, Err(BatchError::ExponentMismatch { .. })), "{e:?}");
     // Positions one short.
-    let e = par_shade(&scene, &m, &k, n, Some(short), SoaRgbMut { r: &mut r, g: &mut g, b: &mut b });
-    assert_eq!(e, Err(BatchError::LengthMismatch));
+    let e =
+        par_shade(&scene, &m, &k, Samples::new(n).with_positions(short), SoaRgbMut { r: &mut r, g: &mut g, b: &mut b });
+    assert!(matches!(e, Err(BatchError::LengthMismatch { .. })), "{e:?}");
     // Output one short.
-    let e = par_shade_at(&scene, &m, Precision::Srgb8, n, Some(n), SoaRgbMut { r: &mut r, g: &mut g[1..], b: &mut b });
-    assert_eq!(e, Err(BatchError::LengthMismatch));
+    let e = par_shade_at(
+        &scene,
+        &m,
+        Precision::Srgb8,
+        Samples::new(n).with_positions(n),
+        SoaRgbMut { r: &mut r, g: &mut g[1..], b: &mut b },
+    );
+    assert!(matches!(e, Err(BatchError::LengthMismatch { .. })), "{e:?}");
     assert!(r.iter().chain(&g).chain(&b).all(|&x| x == 7.0), "a refused call wrote");
 }

@@ -7,9 +7,9 @@ mod common;
 
 use common::tolerance::batch_tolerance;
 use glam::Vec3;
-use phong::batch::{Soa3, SoaRgbMut};
+use phong::batch::{Soa3, SoaRgb, SoaRgbMut};
 use phong::power::{Exact, PowerKernel, Precision};
-use phong::shading::{Prepared, SPAN_CHUNK, Scheme, Triangle};
+use phong::shading::{Prepared, SPAN_CHUNK, Scheme, Span, Triangle};
 use phong::{Light, Lighting, Lobe, Material, Rgb, Viewer};
 
 /// xorshift64*: deterministic test inputs.
@@ -72,7 +72,7 @@ fn span(p: &Prepared<'_>, n_exp: f32, w: &[Vec<f32>; 3]) -> Vec<Rgb> {
     let (mut r, mut g, mut b) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
     let bary = Soa3 { x: &w[0], y: &w[1], z: &w[2] };
     let out = SoaRgbMut { r: &mut r, g: &mut g, b: &mut b };
-    p.shade_span(&Exact::new(n_exp), bary, out).unwrap();
+    p.shade_span(&Exact::new(n_exp), bary.into(), out).unwrap();
     (0..n).map(|i| Rgb::new(r[i], g[i], b[i])).collect()
 }
 
@@ -106,7 +106,7 @@ fn check(scene: &Lighting<'_>, m: &Material, t: &Triangle, w: &[Vec<f32>; 3], wh
             let (mut r, mut g, mut b) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
             p.shade_span_at(
                 precision,
-                Soa3 { x: &w[0], y: &w[1], z: &w[2] },
+                Soa3 { x: &w[0], y: &w[1], z: &w[2] }.into(),
                 SoaRgbMut { r: &mut r, g: &mut g, b: &mut b },
             )
             .unwrap();
@@ -215,4 +215,75 @@ fn nan_weights_give_nan_as_at_does() {
     assert!(p.at(Vec3::new(f32::NAN, 0.0, 0.0)).r.is_nan());
     assert!(c[0].r.is_nan(), "{:?}", c[0]);
     assert!((c[1].r - 1.0).abs() < 1e-6, "{:?}", c[1]);
+}
+
+/// The textured colour by hand: `ambient + A_d ⊙ diffuse + A_s ⊙ specular`.
+fn textured(parts: phong::ShadeParts, a_d: Rgb, a_s: Rgb) -> Rgb {
+    parts.ambient + a_d * parts.diffuse + a_s * parts.specular
+}
+
+#[test]
+fn per_sample_albedo_multiplies_the_lit_parts_in_every_scheme() {
+    let mut rng = Rng(0x1234_5678_9abc_def1);
+    for case in 0..24 {
+        let lights: Vec<Light> = (0..1 + case % 4).map(|_| light(&mut rng)).collect();
+        let viewer = if case % 2 == 0 { Viewer::Local(Vec3::new(0.0, 0.0, 5.0)) } else { Viewer::Infinite(rng.unit()) };
+        let lobe = if case % 4 < 2 { Lobe::BlinnPhong } else { Lobe::Phong };
+        let m = Material::new(Rgb::splat(0.1), Rgb::new(0.6, 0.5, 0.4), Rgb::splat(0.5), [4.0, 30.0, 90.0][case % 3])
+            .unwrap()
+            .with_lobe(lobe);
+        let scene = Lighting::new(Rgb::splat(0.2), &lights, viewer);
+        let up = rng.unit();
+        let normals = [0, 1, 2].map(|_| (up + 0.6 * rng.vec()).normalize());
+        let t = Triangle::new([rng.vec(), rng.vec(), rng.vec()], normals);
+        let len = [5, 70, SPAN_CHUNK + 9][case % 3];
+        let w = weights(&mut rng, len);
+        let colour = |rng: &mut Rng| -> [Vec<f32>; 3] { [0, 1, 2].map(|_| (0..len).map(|_| rng.next()).collect()) };
+        let (ad, spec) = (colour(&mut rng), colour(&mut rng));
+        let at = |c: &[Vec<f32>; 3], i: usize| Rgb::new(c[0][i], c[1][i], c[2][i]);
+        let scale = lights.iter().map(|l| l.color().max_channel()).sum::<f32>() + 1.0;
+        for scheme in [Scheme::Flat, Scheme::Gouraud, Scheme::Phong] {
+            let p = scheme.prepare(&scene, &m, &t);
+            let (mut r, mut g, mut b) = (vec![0.0; len], vec![0.0; len], vec![0.0; len]);
+            let span = Span::new(Soa3 { x: &w[0], y: &w[1], z: &w[2] })
+                .with_diffuse(SoaRgb { r: &ad[0], g: &ad[1], b: &ad[2] })
+                .with_specular(SoaRgb { r: &spec[0], g: &spec[1], b: &spec[2] });
+            p.shade_span(&Exact::new(m.shininess()), span, SoaRgbMut { r: &mut r, g: &mut g, b: &mut b }).unwrap();
+            let vparts = [0, 1, 2].map(|k| scene.shade_parts(&m, t.positions[k], t.normals[k]));
+            let fparts = scene.shade_parts(&m, t.centroid(), t.face_normal());
+            let tol = match scheme {
+                Scheme::Phong => batch_tolerance(scale, m.shininess(), 1.2e-7),
+                _ => 1e-6 * scale,
+            };
+            for i in 0..len {
+                let wi = Vec3::new(w[0][i], w[1][i], w[2][i]);
+                let (a_d, a_s) = (at(&ad, i), at(&spec, i));
+                let want = match (scheme, &p) {
+                    (Scheme::Flat, _) => textured(fparts, a_d, a_s),
+                    (Scheme::Gouraud, _) => {
+                        let l = |f: fn(&phong::ShadeParts) -> Rgb| {
+                            f(&vparts[0]) * wi.x + f(&vparts[1]) * wi.y + f(&vparts[2]) * wi.z
+                        };
+                        let parts = phong::ShadeParts {
+                            ambient: l(|q| q.ambient),
+                            diffuse: l(|q| q.diffuse),
+                            specular: l(|q| q.specular),
+                        };
+                        textured(parts, a_d, a_s)
+                    }
+                    (_, Prepared::Phong(ph)) => {
+                        textured(scene.shade_parts(&m, t.position_at(wi), ph.normal_at(wi)), a_d, a_s)
+                    }
+                    _ => unreachable!(),
+                };
+                let got = Rgb::new(r[i], g[i], b[i]);
+                let d = (got - want).abs().max_channel();
+                assert!(
+                    d <= tol,
+                    "case {case}, {scheme:?}, sample {i} at {wi:?}, albedo {a_d:?} / {a_s:?}: span {got:?}, by hand {want:?}, \
+                     |diff| {d:e} > {tol:e}"
+                );
+            }
+        }
+    }
 }

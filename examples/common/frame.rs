@@ -286,7 +286,7 @@ fn shade_spans(spans: &Spans<'_>, k0: usize, k1: usize, out: [&mut [f32]; 3]) {
         let bary = Soa3 { x: &spans.bary[0][s..e], y: &spans.bary[1][s..e], z: &spans.bary[2][s..e] };
         let (s, e) = (s - base, e - base);
         let out = SoaRgbMut { r: &mut r[s..e], g: &mut g[s..e], b: &mut b[s..e] };
-        spans.prepared[k].shade_span_at(Precision::Srgb8, bary, out).unwrap();
+        spans.prepared[k].shade_span_at(Precision::Srgb8, bary.into(), out).unwrap();
     }
 }
 

@@ -8,7 +8,7 @@
 
 use rayon::prelude::*;
 
-use super::{BatchError, Soa3, SoaRgbMut, shade, shade_kernel};
+use super::{BatchError, Samples, SoaRgbMut, check_lengths, shade, shade_kernel};
 use crate::power::{Kernel, PowerKernel, Precision};
 use crate::{Lighting, Material};
 
@@ -17,7 +17,8 @@ use crate::{Lighting, Material};
 /// a task's cost (the batch call's set-up and `rayon`'s scheduling, a few µs) is under 1 %.
 pub const PAR_CHUNK: usize = 4096;
 
-/// [`shade`] on every core: the slices are cut into chunks of [`PAR_CHUNK`] samples that
+/// [`shade`] on every core: the slices of `samples` (normals, and positions and per-sample
+/// albedo if given) are cut into chunks of [`PAR_CHUNK`] samples that
 /// run in parallel on `rayon`'s global pool.
 ///
 /// Same inputs, outputs and errors as [`shade`], and the same bits in `out` (each sample's
@@ -38,11 +39,11 @@ pub const PAR_CHUNK: usize = 4096;
 /// let n = Soa3 { x: &zero, y: &zero, z: &z };
 /// let k = Integer::new(2.0).unwrap();
 /// let (mut r, mut g, mut b) = (vec![0.0; count], vec![0.0; count], vec![0.0; count]);
-/// par_shade(&scene, &m, &k, n, None, SoaRgbMut { r: &mut r, g: &mut g, b: &mut b })?;
+/// par_shade(&scene, &m, &k, n.into(), SoaRgbMut { r: &mut r, g: &mut g, b: &mut b })?;
 /// // N = +z (any length): 0.5·0.8 + 0.5·(3/√10)² = 0.85, as the serial call says.
 /// assert!((r[9_999] - 0.85).abs() < 1e-6);
 /// let (mut r1, mut g1, mut b1) = (vec![0.0; count], vec![0.0; count], vec![0.0; count]);
-/// shade(&scene, &m, &k, n, None, SoaRgbMut { r: &mut r1, g: &mut g1, b: &mut b1 })?;
+/// shade(&scene, &m, &k, n.into(), SoaRgbMut { r: &mut r1, g: &mut g1, b: &mut b1 })?;
 /// assert_eq!(r, r1);
 /// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
@@ -50,11 +51,10 @@ pub fn par_shade<K: PowerKernel + Sync>(
     lighting: &Lighting<'_>,
     material: &Material,
     kernel: &K,
-    normals: Soa3<'_>,
-    positions: Option<Soa3<'_>>,
+    samples: Samples<'_>,
     out: SoaRgbMut<'_>,
 ) -> Result<(), BatchError> {
-    par_run(normals, positions, out, |n, p, o| shade(lighting, material, kernel, n, p, o))
+    par_run(samples, out, |s, o| shade(lighting, material, kernel, s, o))
 }
 
 /// [`shade_at`](super::shade_at) on every core: the kernel chosen by the output
@@ -71,7 +71,7 @@ pub fn par_shade<K: PowerKernel + Sync>(
 /// let m = Material::new(Rgb::BLACK, Rgb::BLACK, Rgb::WHITE, 50.0)?;
 /// let (zero, one) = (vec![0.0; 9000], vec![1.0; 9000]);
 /// let (mut r, mut g, mut b) = (vec![0.0; 9000], vec![0.0; 9000], vec![0.0; 9000]);
-/// let k = par_shade_at(&scene, &m, Precision::Srgb8, Soa3 { x: &zero, y: &zero, z: &one }, None,
+/// let k = par_shade_at(&scene, &m, Precision::Srgb8, Soa3 { x: &zero, y: &zero, z: &one }.into(),
 ///     SoaRgbMut { r: &mut r, g: &mut g, b: &mut b })?;
 /// assert_eq!(k.name(), "integer");
 /// // H = N: 1⁵⁰ = 1, up to the batch's few-ulp 1/‖N‖ raised to the 50th power.
@@ -82,42 +82,34 @@ pub fn par_shade_at(
     lighting: &Lighting<'_>,
     material: &Material,
     precision: Precision,
-    normals: Soa3<'_>,
-    positions: Option<Soa3<'_>>,
+    samples: Samples<'_>,
     out: SoaRgbMut<'_>,
 ) -> Result<Kernel, BatchError> {
     let kernel = precision.kernel(material.shininess());
-    par_run(normals, positions, out, |n, p, o| shade_kernel(lighting, material, &kernel, n, p, o))?;
+    par_run(samples, out, |s, o| shade_kernel(lighting, material, &kernel, s, o))?;
     Ok(kernel)
 }
 
-/// The samples `start..end` of `s`.
-fn sub<'a>(s: Soa3<'a>, start: usize, end: usize) -> Soa3<'a> {
-    Soa3 { x: &s.x[start..end], y: &s.y[start..end], z: &s.z[start..end] }
-}
-
-/// Checks the call as the serial path would, then runs `serial` on every chunk in parallel.
+/// Checks the lengths as the serial path does, then runs `serial` on every chunk in
+/// parallel.
 fn par_run(
-    normals: Soa3<'_>,
-    positions: Option<Soa3<'_>>,
+    samples: Samples<'_>,
     out: SoaRgbMut<'_>,
-    serial: impl Fn(Soa3<'_>, Option<Soa3<'_>>, SoaRgbMut<'_>) -> Result<(), BatchError> + Sync,
+    serial: impl Fn(Samples<'_>, SoaRgbMut<'_>) -> Result<(), BatchError> + Sync,
 ) -> Result<(), BatchError> {
-    let len = normals.len().ok_or(BatchError::LengthMismatch)?;
-    if out.len() != Some(len) || positions.is_some_and(|p| p.len() != Some(len)) {
-        return Err(BatchError::LengthMismatch);
-    }
-    // Lengths are checked here; the one other error (positions needed but absent) depends
-    // on the scene only, so every chunk's serial call refuses before writing anything.
+    let len = check_lengths(&samples, &out)?;
+    // The other errors (positions needed but absent, a kernel built for another exponent)
+    // depend on the scene and the kernel only, so every chunk's serial call refuses before
+    // writing anything.
     if len <= PAR_CHUNK {
-        return serial(normals, positions, out);
+        return serial(samples, out);
     }
     let SoaRgbMut { r, g, b } = out;
     (r.par_chunks_mut(PAR_CHUNK), g.par_chunks_mut(PAR_CHUNK), b.par_chunks_mut(PAR_CHUNK))
         .into_par_iter()
         .enumerate()
         .try_for_each(|(i, (r, g, b))| {
-            let (start, end) = (i * PAR_CHUNK, i * PAR_CHUNK + r.len());
-            serial(sub(normals, start, end), positions.map(|p| sub(p, start, end)), SoaRgbMut { r, g, b })
+            let start = i * PAR_CHUNK;
+            serial(samples.slice(start..start + r.len()), SoaRgbMut { r, g, b })
         })
 }

@@ -68,5 +68,5 @@ pub use flat::Flat;
 pub use gouraud::Gouraud;
 pub use phong_shading::PhongShading;
 pub use scheme::{Prepared, Scheme};
-pub use span::SPAN_CHUNK;
+pub use span::{SPAN_CHUNK, Span};
 pub use triangle::Triangle;

@@ -21,9 +21,9 @@
 use super::phong_shading::PhongShading;
 use super::scheme::Prepared;
 use super::triangle::CANCELLED;
-use crate::batch::{self, BatchError, Soa3, SoaRgbMut};
-use crate::power::{PowerKernel, Precision};
-use crate::{Lighting, Rgb, Source, Viewer};
+use crate::batch::{self, BatchError, Samples, Soa3, SoaRgb, SoaRgbMut};
+use crate::power::{Exact, PowerKernel, Precision};
+use crate::{Lighting, Rgb, ShadeParts, Source, Viewer};
 use glam::Vec3;
 
 /// Samples a Phong-shaded span interpolates per batch call: 256 samples of normals and
@@ -31,24 +31,112 @@ use glam::Vec3;
 /// batch call's per-call set-up (preparing the lights) is amortised.
 pub const SPAN_CHUNK: usize = 256;
 
+/// The samples of a span: their barycentric weights and, optionally, per-sample colours
+/// (a texture's) that multiply the material's reflectances, as in the batch path's
+/// [`Samples`].
+///
+/// - `bary`: the weights `(w₀, w₁, w₂)` of each sample as three slices (`x` holds the
+///   `w₀`s), perspective-corrected by the caller and summing to 1, as for
+///   [`at`](Prepared::at).
+/// - `diffuse`: per-sample albedo `A_d ≥ 0` multiplying `kd`; `specular`: `A_s ≥ 0`
+///   multiplying `ks`. Sample `i` is then `ambient + A_d[i] ⊙ diffuse + A_s[i] ⊙ specular`
+///   with the parts of [`Lighting::shade_parts`] (the albedo does not touch
+///   `ke + Ia ⊙ ka`); Gouraud interpolates the three parts of its vertices separately and
+///   flat shading keeps those of its one evaluation, so the texture stays sharp whatever
+///   the scheme.
+///
+/// ```
+/// use phong::batch::{Soa3, SoaRgb};
+/// use phong::shading::Span;
+/// let (w0, w1, w2) = ([1.0_f32, 0.5], [0.0_f32, 0.5], [0.0_f32, 0.0]);
+/// let red = ([1.0_f32; 2], [0.0_f32; 2], [0.0_f32; 2]);
+/// let s = Span::new(Soa3 { x: &w0, y: &w1, z: &w2 }).with_diffuse(SoaRgb { r: &red.0, g: &red.1, b: &red.2 });
+/// assert!(s.diffuse.is_some() && s.specular.is_none());
+/// ```
+#[derive(Clone, Copy, Debug)]
+pub struct Span<'a> {
+    /// The barycentric weights.
+    pub bary: Soa3<'a>,
+    /// Per-sample diffuse albedo (multiplies `kd`), if any.
+    pub diffuse: Option<SoaRgb<'a>>,
+    /// Per-sample specular colour (multiplies `ks`), if any.
+    pub specular: Option<SoaRgb<'a>>,
+}
+
+impl<'a> Span<'a> {
+    /// Weights only: the material's own reflectances everywhere.
+    ///
+    /// ```
+    /// use phong::batch::Soa3;
+    /// let w = [1.0_f32];
+    /// assert!(phong::shading::Span::new(Soa3 { x: &w, y: &w, z: &w }).diffuse.is_none());
+    /// ```
+    #[must_use]
+    pub fn new(bary: Soa3<'a>) -> Span<'a> {
+        Span { bary, diffuse: None, specular: None }
+    }
+
+    /// With a per-sample diffuse albedo (multiplies `kd`).
+    ///
+    /// ```
+    /// use phong::batch::{Soa3, SoaRgb};
+    /// let w = [1.0_f32];
+    /// let s = phong::shading::Span::new(Soa3 { x: &w, y: &w, z: &w }).with_diffuse(SoaRgb { r: &w, g: &w, b: &w });
+    /// assert!(s.diffuse.is_some());
+    /// ```
+    #[must_use]
+    pub fn with_diffuse(self, diffuse: SoaRgb<'a>) -> Span<'a> {
+        Span { diffuse: Some(diffuse), ..self }
+    }
+
+    /// With a per-sample specular colour (multiplies `ks`).
+    ///
+    /// ```
+    /// use phong::batch::{Soa3, SoaRgb};
+    /// let w = [1.0_f32];
+    /// let s = phong::shading::Span::new(Soa3 { x: &w, y: &w, z: &w }).with_specular(SoaRgb { r: &w, g: &w, b: &w });
+    /// assert!(s.specular.is_some());
+    /// ```
+    #[must_use]
+    pub fn with_specular(self, specular: SoaRgb<'a>) -> Span<'a> {
+        Span { specular: Some(specular), ..self }
+    }
+
+    /// Samples `start..end` of every slice (lengths already checked).
+    fn slice(&self, start: usize, end: usize) -> Span<'a> {
+        let c = |s: SoaRgb<'a>| SoaRgb { r: &s.r[start..end], g: &s.g[start..end], b: &s.b[start..end] };
+        Span {
+            bary: Soa3 { x: &self.bary.x[start..end], y: &self.bary.y[start..end], z: &self.bary.z[start..end] },
+            diffuse: self.diffuse.map(c),
+            specular: self.specular.map(c),
+        }
+    }
+}
+
+impl<'a> From<Soa3<'a>> for Span<'a> {
+    /// [`Span::new`].
+    fn from(bary: Soa3<'a>) -> Span<'a> {
+        Span::new(bary)
+    }
+}
+
 impl Prepared<'_> {
     /// Shades a span: the colour at each of many barycentric weights, written as linear
     /// RGB (unclamped). For Phong shading the power is computed by `kernel` (built for the
     /// material's exponent, as in [`batch::shade`]); flat and Gouraud shading evaluated
     /// the model when they were prepared and ignore it.
     ///
-    /// - `bary`: the weights `(w₀, w₁, w₂)` of each sample as three slices (`x` holds the
-    ///   `w₀`s), perspective-corrected by the caller and summing to 1, as for
-    ///   [`at`](Prepared::at).
-    /// - `out`: as many samples as `bary`.
-    /// - Result: flat and Gouraud shading give exactly what [`at`](Prepared::at) gives (the
-    ///   same operations in the same order); Phong shading gives
-    ///   `shade_with(kernel, material, P(w), N(w))`, within the batch path's stated bound
-    ///   (see [`batch`](crate::batch)): a few ulp in the normalisation, amplified by the
-    ///   exponent in the highlight. With [`Exact`](crate::power::Exact) that is `at`'s value
-    ///   up to that bound.
-    /// - Errors (nothing written): [`BatchError::LengthMismatch`] if the slices differ in
-    ///   length.
+    /// - `span`: the weights (and optional per-sample albedo, see [`Span`]); a [`Soa3`] of
+    ///   weights converts with `.into()`.
+    /// - `out`: as many samples as `span`.
+    /// - Result without albedo: flat and Gouraud shading give exactly what
+    ///   [`at`](Prepared::at) gives (the same operations in the same order); Phong shading
+    ///   gives `shade_with(kernel, material, P(w), N(w))` within the batch path's stated
+    ///   bound (see [`batch`](crate::batch)): a few ulp in the normalisation, amplified by
+    ///   the exponent in the highlight. With [`Exact`] that is `at`'s value up to that bound.
+    /// - Errors (nothing written): [`BatchError::LengthMismatch`] if a slice's length
+    ///   differs from `span.bary.x`'s; for Phong shading, the batch's
+    ///   [`BatchError::ExponentMismatch`] if `kernel` was built for another exponent.
     ///
     /// ```
     /// use phong::batch::{Soa3, SoaRgbMut};
@@ -62,31 +150,35 @@ impl Prepared<'_> {
     /// let t = Triangle::new([Vec3::ZERO, Vec3::X, Vec3::Y], [Vec3::Z, Vec3::X, Vec3::Z]);
     /// // Two samples: vertex 0 (N = +z, N·L = 1) and halfway to vertex 1 (N·L = 1/√2).
     /// let (w0, w1, w2) = ([1.0, 0.5], [0.0, 0.5], [0.0, 0.0]);
+    /// let bary = Soa3 { x: &w0, y: &w1, z: &w2 };
     /// let (mut r, mut g, mut b) = ([0.0; 2], [0.0; 2], [0.0; 2]);
     /// let p = Scheme::Phong.prepare(&s, &m, &t);
-    /// p.shade_span(&Exact::new(1.0), Soa3 { x: &w0, y: &w1, z: &w2 },
-    ///     SoaRgbMut { r: &mut r, g: &mut g, b: &mut b })?;
+    /// p.shade_span(&Exact::new(1.0), bary.into(), SoaRgbMut { r: &mut r, g: &mut g, b: &mut b })?;
     /// assert!((r[0] - 1.0).abs() < 1e-6 && (r[1] - 0.707_106_8).abs() < 1e-6);
     /// // Gouraud interpolates the vertex colours 1 and 0: 0.5 halfway.
-    /// Scheme::Gouraud.prepare(&s, &m, &t).shade_span(&Exact::new(1.0), Soa3 { x: &w0, y: &w1, z: &w2 },
+    /// Scheme::Gouraud.prepare(&s, &m, &t).shade_span(&Exact::new(1.0), bary.into(),
     ///     SoaRgbMut { r: &mut r, g: &mut g, b: &mut b })?;
     /// assert_eq!(r, [1.0, 0.5]);
     /// # Ok::<(), Box<dyn std::error::Error>>(())
     /// ```
-    pub fn shade_span<K: PowerKernel>(&self, kernel: &K, bary: Soa3<'_>, out: SoaRgbMut<'_>) -> Result<(), BatchError> {
-        check_lengths(&bary, &out)?;
+    pub fn shade_span<K: PowerKernel>(&self, kernel: &K, span: Span<'_>, out: SoaRgbMut<'_>) -> Result<(), BatchError> {
+        check_lengths(&span, &out)?;
         match self {
             Prepared::Flat(f) => {
-                fill(f.color(), out);
+                match (span.diffuse, span.specular) {
+                    (None, None) => fill(f.color(), out),
+                    _ => flat_textured(&f.parts, &span, out),
+                }
                 Ok(())
             }
             Prepared::Gouraud(g) => {
-                gouraud(g.colors(), bary, out);
+                match (span.diffuse, span.specular) {
+                    (None, None) => gouraud(g.colors(), span.bary, out),
+                    _ => gouraud_textured(&g.parts, &span, out),
+                }
                 Ok(())
             }
-            Prepared::Phong(p) => {
-                phong(p, bary, out, |n, q, o| batch::shade(&p.lighting, &p.material, kernel, n, q, o))
-            }
+            Prepared::Phong(p) => phong(p, span, out, |s, o| batch::shade(&p.lighting, &p.material, kernel, s, o)),
         }
     }
 
@@ -107,29 +199,51 @@ impl Prepared<'_> {
     /// let t = Triangle::new([Vec3::ZERO, Vec3::X, Vec3::Y], [Vec3::X, Vec3::NEG_X, Vec3::Z]);
     /// let (w0, w1, w2) = ([0.5], [0.5], [0.0]);
     /// let (mut r, mut g, mut b) = ([0.0], [0.0], [0.0]);
-    /// Scheme::Phong.prepare(&s, &m, &t).shade_span_at(Precision::Srgb8, Soa3 { x: &w0, y: &w1, z: &w2 },
+    /// Scheme::Phong.prepare(&s, &m, &t).shade_span_at(Precision::Srgb8, Soa3 { x: &w0, y: &w1, z: &w2 }.into(),
     ///     SoaRgbMut { r: &mut r, g: &mut g, b: &mut b })?;
     /// assert!((r[0] - 1.0).abs() < 1e-5);
     /// # Ok::<(), Box<dyn std::error::Error>>(())
     /// ```
-    pub fn shade_span_at(&self, precision: Precision, bary: Soa3<'_>, out: SoaRgbMut<'_>) -> Result<(), BatchError> {
-        check_lengths(&bary, &out)?;
+    pub fn shade_span_at(&self, precision: Precision, span: Span<'_>, out: SoaRgbMut<'_>) -> Result<(), BatchError> {
+        check_lengths(&span, &out)?;
         match self {
             Prepared::Phong(p) => {
                 let kernel = precision.kernel(p.material.shininess());
-                phong(p, bary, out, |n, q, o| batch::shade_kernel(&p.lighting, &p.material, &kernel, n, q, o))
+                phong(p, span, out, |s, o| batch::shade_kernel(&p.lighting, &p.material, &kernel, s, o))
             }
-            _ => self.shade_span(&crate::power::Exact::new(1.0), bary, out),
+            // The kernel is not used by flat and Gouraud shading.
+            _ => self.shade_span(&Exact::new(1.0), span, out),
         }
     }
 }
 
-/// `LengthMismatch` unless the weights and the output all have one length.
-fn check_lengths(bary: &Soa3<'_>, out: &SoaRgbMut<'_>) -> Result<(), BatchError> {
-    match bary.len() {
-        Some(n) if out.len() == Some(n) => Ok(()),
-        _ => Err(BatchError::LengthMismatch),
+/// `LengthMismatch` naming the first slice whose length differs from `span.bary.x`'s.
+fn check_lengths(span: &Span<'_>, out: &SoaRgbMut<'_>) -> Result<(), BatchError> {
+    let expected = span.bary.x.len();
+    let rgb = |s: Option<SoaRgb<'_>>| s.map_or([None; 3], |c| [Some(c.r.len()), Some(c.g.len()), Some(c.b.len())]);
+    let [dr, dg, db] = rgb(span.diffuse);
+    let [sr, sg, sb] = rgb(span.specular);
+    let lengths = [
+        ("bary.y", Some(span.bary.y.len())),
+        ("bary.z", Some(span.bary.z.len())),
+        ("diffuse.r", dr),
+        ("diffuse.g", dg),
+        ("diffuse.b", db),
+        ("specular.r", sr),
+        ("specular.g", sg),
+        ("specular.b", sb),
+        ("out.r", Some(out.r.len())),
+        ("out.g", Some(out.g.len())),
+        ("out.b", Some(out.b.len())),
+    ];
+    for (slice, found) in lengths {
+        if let Some(found) = found
+            && found != expected
+        {
+            return Err(BatchError::LengthMismatch { slice, expected, found });
+        }
     }
+    Ok(())
 }
 
 /// Whether the batch loop reads positions: a point (or spot) light, or a local eye.
@@ -155,6 +269,52 @@ fn gouraud([c0, c1, c2]: [Rgb; 3], bary: Soa3<'_>, out: SoaRgbMut<'_>) {
     }
 }
 
+/// One channel of a textured sample: `ambient + A_d·diffuse + A_s·specular`, with the
+/// albedo 1 where none is given.
+#[inline(always)]
+fn textured(ambient: f32, diffuse: f32, specular: f32, a_d: Option<&[f32]>, a_s: Option<&[f32]>, i: usize) -> f32 {
+    let d = a_d.map_or(diffuse, |a| a[i] * diffuse);
+    let s = a_s.map_or(specular, |a| a[i] * specular);
+    ambient + d + s
+}
+
+/// `[r, g, b]`.
+fn arr(c: Rgb) -> [f32; 3] {
+    c.into()
+}
+
+/// The albedo channels `[r, g, b]` of an optional per-sample colour.
+fn channels<'a>(c: Option<SoaRgb<'a>>) -> [Option<&'a [f32]>; 3] {
+    c.map_or([None; 3], |c| [Some(c.r), Some(c.g), Some(c.b)])
+}
+
+/// Flat shading with albedo: the face's parts, the per-sample colours multiplied in.
+fn flat_textured(parts: &ShadeParts, span: &Span<'_>, out: SoaRgbMut<'_>) {
+    let (a_d, a_s) = (channels(span.diffuse), channels(span.specular));
+    let p = |c: usize| (arr(parts.ambient)[c], arr(parts.diffuse)[c], arr(parts.specular)[c]);
+    for (c, o) in [out.r, out.g, out.b].into_iter().enumerate() {
+        let (a, d, s) = p(c);
+        for (i, o) in o.iter_mut().enumerate() {
+            *o = textured(a, d, s, a_d[c], a_s[c], i);
+        }
+    }
+}
+
+/// Gouraud shading with albedo: the vertices' ambient, diffuse and specular parts
+/// interpolated separately, the per-sample colours multiplied into the last two.
+fn gouraud_textured(parts: &[ShadeParts; 3], span: &Span<'_>, out: SoaRgbMut<'_>) {
+    let (a_d, a_s) = (channels(span.diffuse), channels(span.specular));
+    let w = span.bary;
+    let lerp = |v: [f32; 3], i: usize| v[0] * w.x[i] + v[1] * w.y[i] + v[2] * w.z[i];
+    for (c, o) in [out.r, out.g, out.b].into_iter().enumerate() {
+        let part = |f: fn(&ShadeParts) -> Rgb| parts.each_ref().map(|q| arr(f(q))[c]);
+        let (a, d, s) = (part(|q| q.ambient), part(|q| q.diffuse), part(|q| q.specular));
+        for (i, o) in o.iter_mut().enumerate() {
+            *o = textured(lerp(a, i), lerp(d, i), lerp(s, i), a_d[c], a_s[c], i);
+        }
+    }
+}
+
 /// Spans up to this long use buffers of this size instead of [`SPAN_CHUNK`]: zeroing the
 /// 6 KiB of the full-size buffers costs more than shading a few samples (most triangles
 /// of a detailed mesh cover a few dozen pixels).
@@ -164,33 +324,34 @@ const SHORT: usize = 64;
 /// buffers, then `shade` them through the batch.
 fn phong(
     p: &PhongShading<'_>,
-    bary: Soa3<'_>,
+    span: Span<'_>,
     out: SoaRgbMut<'_>,
-    shade: impl FnMut(Soa3<'_>, Option<Soa3<'_>>, SoaRgbMut<'_>) -> Result<(), BatchError>,
+    shade: impl FnMut(Samples<'_>, SoaRgbMut<'_>) -> Result<(), BatchError>,
 ) -> Result<(), BatchError> {
-    if bary.x.len() <= SHORT {
-        phong_chunks::<SHORT>(p, bary, out, shade)
+    if span.bary.x.len() <= SHORT {
+        phong_chunks::<SHORT>(p, span, out, shade)
     } else {
-        phong_chunks::<SPAN_CHUNK>(p, bary, out, shade)
+        phong_chunks::<SPAN_CHUNK>(p, span, out, shade)
     }
 }
 
 /// [`phong`] with buffers of `N` samples.
 fn phong_chunks<const N: usize>(
     p: &PhongShading<'_>,
-    bary: Soa3<'_>,
+    span: Span<'_>,
     out: SoaRgbMut<'_>,
-    mut shade: impl FnMut(Soa3<'_>, Option<Soa3<'_>>, SoaRgbMut<'_>) -> Result<(), BatchError>,
+    mut shade: impl FnMut(Samples<'_>, SoaRgbMut<'_>) -> Result<(), BatchError>,
 ) -> Result<(), BatchError> {
     let with_positions = needs_positions(&p.lighting);
     let mut n = [[0.0_f32; N]; 3];
     let mut q = [[0.0_f32; N]; 3];
-    let len = bary.x.len();
+    let len = span.bary.x.len();
     let mut start = 0;
     while start < len {
         let m = (len - start).min(N);
         let end = start + m;
-        let w = [&bary.x[start..end], &bary.y[start..end], &bary.z[start..end]];
+        let chunk = span.slice(start, end);
+        let w = [chunk.bary.x, chunk.bary.y, chunk.bary.z];
         let [nx, ny, nz] = &mut n;
         interpolate_normals(&p.normals, p.face, w, [&mut nx[..m], &mut ny[..m], &mut nz[..m]]);
         let positions = if with_positions {
@@ -200,12 +361,13 @@ fn phong_chunks<const N: usize>(
         } else {
             None
         };
-        let normals = Soa3 { x: &n[0][..m], y: &n[1][..m], z: &n[2][..m] };
-        shade(
-            normals,
+        let samples = Samples {
+            normals: Soa3 { x: &n[0][..m], y: &n[1][..m], z: &n[2][..m] },
             positions,
-            SoaRgbMut { r: &mut out.r[start..end], g: &mut out.g[start..end], b: &mut out.b[start..end] },
-        )?;
+            diffuse: chunk.diffuse,
+            specular: chunk.specular,
+        };
+        shade(samples, SoaRgbMut { r: &mut out.r[start..end], g: &mut out.g[start..end], b: &mut out.b[start..end] })?;
         start = end;
     }
     Ok(())
@@ -246,7 +408,6 @@ fn interpolate_normals(normals: &[Vec3; 3], face: Vec3, w: [&[f32]; 3], out: [&m
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::power::Exact;
     use crate::shading::{Scheme, Triangle};
     use crate::{Light, Material};
 
@@ -255,7 +416,7 @@ mod tests {
         let (mut r, mut g, mut b) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
         p.shade_span(
             &Exact::new(1.0),
-            Soa3 { x: w[0], y: w[1], z: w[2] },
+            Soa3 { x: w[0], y: w[1], z: w[2] }.into(),
             SoaRgbMut { r: &mut r, g: &mut g, b: &mut b },
         )
         .unwrap();
@@ -307,7 +468,8 @@ mod tests {
         let (mut r, mut g, mut b) = ([7.0; 2], [7.0; 2], [7.0; 1]);
         let w = [1.0, 0.0];
         let out = SoaRgbMut { r: &mut r, g: &mut g, b: &mut b };
-        assert_eq!(p.shade_span(&Exact::new(1.0), Soa3 { x: &w, y: &w, z: &w }, out), Err(BatchError::LengthMismatch));
+        let e = p.shade_span(&Exact::new(1.0), Soa3 { x: &w, y: &w, z: &w }.into(), out);
+        assert_eq!(e, Err(BatchError::LengthMismatch { slice: "out.b", expected: 2, found: 1 }));
         assert_eq!(r, [7.0; 2]);
     }
 }
