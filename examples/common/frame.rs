@@ -3,24 +3,27 @@
 //!
 //! Scene (procedural): 20 icospheres (4 subdivisions, 5120 triangles each) in a 5 × 4 grid
 //! on a ground plane of 48 × 48 quads: 107 008 triangles, six materials (Blinn-Phong and
-//! Phong lobes, exponents 4 to 200), a sun, four coloured point lights with attenuation, a
-//! spot light, and a local eye.
+//! Phong lobes, exponents 6 to 200; the ground's `kd` multiplied per sample by a tiled
+//! texture), a sun, four coloured point lights with attenuation, a spot light, and a local
+//! eye.
 //!
 //! Both paths start from the same [`visibility`](super::visibility) buffer:
 //! - (a) the naive user path: per pixel, interpolate and normalise the normal, interpolate
-//!   the position, [`Lighting::shade`], then [`Srgb8::from_linear`]. This is also the exact
+//!   the position, [`Lighting::shade`] (for the textured ground `Lighting::shade_parts`,
+//!   the texel multiplying the diffuse part), then [`Srgb8::from_linear`]. This is also the exact
 //!   per-pixel Phong shading that (b) is measured against.
 //! - (b) the crate's path: pixels bucketed by triangle; per visible triangle
 //!   [`Scheme::cheapest`] and [`Scheme::prepare`]; the triangle's pixels as one span through
-//!   [`Prepared::shade_span_at`] (the batch loop, `Precision::Srgb8`); then the encode.
+//!   [`Prepared::shade_span_at`] (the batch loop, `Precision::Srgb8`; the ground's texels
+//!   as the span's per-sample albedo); then the encode.
 
 use super::mesh::{self, Mesh};
 use super::raster::Camera;
 use super::visibility::{self, EMPTY, Visibility};
 use glam::Vec3;
-use phong::batch::{Soa3, SoaRgbMut};
+use phong::batch::{Soa3, SoaRgb, SoaRgbMut};
 use phong::power::Precision;
-use phong::shading::{Prepared, Scheme, Triangle};
+use phong::shading::{Prepared, Scheme, Span, Triangle};
 use phong::srgb::Srgb8;
 use phong::{Light, Lighting, Lobe, Material, Rgb, Viewer};
 use std::time::{Duration, Instant};
@@ -30,12 +33,61 @@ pub const BACKGROUND: Rgb = Rgb::new(0.02, 0.025, 0.035);
 /// The scene's ambient light.
 pub const AMBIENT: Rgb = Rgb::splat(0.08);
 
+/// A tiled floor texture (linear RGB albedo, multiplying `kd`), mapped onto the plane
+/// `y = 0` by `(u, v) = (x, z)/2`, nearest texel, repeating.
+pub struct Texture {
+    size: usize,
+    texels: [Vec<f32>; 3],
+}
+
+impl Texture {
+    /// 512 × 512 texels: 4 × 4 tiles in two tones with darker grout, a little per-tile
+    /// variation.
+    pub fn tiles() -> Texture {
+        let size = 512;
+        let mut texels = [vec![0.0; size * size], vec![0.0; size * size], vec![0.0; size * size]];
+        for y in 0..size {
+            for x in 0..size {
+                let (tx, ty) = (x / 128, y / 128);
+                let (gx, gy) = (x % 128, y % 128);
+                let c = if gx < 4 || gy < 4 {
+                    Rgb::splat(0.25)
+                } else if (tx + ty) % 2 == 0 {
+                    Rgb::new(0.95, 0.9, 0.8) * (0.9 + 0.1 * ((tx * 3 + ty * 5) % 4) as f32 / 3.0)
+                } else {
+                    Rgb::new(0.45, 0.5, 0.6) * (0.9 + 0.1 * ((tx * 7 + ty) % 4) as f32 / 3.0)
+                };
+                let i = y * size + x;
+                (texels[0][i], texels[1][i], texels[2][i]) = (c.r, c.g, c.b);
+            }
+        }
+        Texture { size, texels }
+    }
+
+    /// The texel index under world position `p`.
+    pub fn index(&self, p: Vec3) -> usize {
+        let n = self.size as f32;
+        let (u, v) = (p.x * 0.5, p.z * 0.5);
+        let x = ((u - u.floor()) * n) as usize % self.size;
+        let y = ((v - v.floor()) * n) as usize % self.size;
+        y * self.size + x
+    }
+
+    pub fn sample(&self, p: Vec3) -> Rgb {
+        let i = self.index(p);
+        Rgb::new(self.texels[0][i], self.texels[1][i], self.texels[2][i])
+    }
+}
+
 /// Geometry, a material per triangle, lights and camera.
 pub struct Scene {
     pub mesh: Mesh,
     /// Index into `materials`, per triangle.
     pub material_of: Vec<u8>,
     pub materials: Vec<Material>,
+    /// Whether a material's `kd` is multiplied by [`Scene::texture`].
+    pub textured: Vec<bool>,
+    pub texture: Texture,
     pub lights: Vec<Light>,
     pub eye: Vec3,
 }
@@ -89,8 +141,8 @@ fn append(into: &mut Mesh, material_of: &mut Vec<u8>, m: &Mesh, material: u8) {
 pub fn scene() -> Scene {
     let mat = |a: Rgb, d: Rgb, s: Rgb, n: f32, lobe: Lobe| Material::new(a, d, s, n).unwrap().with_lobe(lobe);
     let materials = vec![
-        // The ground: matte grey, a broad dull highlight.
-        mat(Rgb::splat(0.5), Rgb::splat(0.45), Rgb::splat(0.05), 4.0, Lobe::BlinnPhong),
+        // The ground: tiles (the texture multiplies kd), a broad dull highlight.
+        mat(Rgb::splat(0.4), Rgb::splat(0.8), Rgb::splat(0.08), 6.0, Lobe::BlinnPhong),
         // Red plastic.
         mat(Rgb::new(0.6, 0.1, 0.1), Rgb::new(0.6, 0.08, 0.06), Rgb::splat(0.4), 32.0, Lobe::BlinnPhong),
         // Gold, Phong's lobe.
@@ -123,7 +175,8 @@ pub fn scene() -> Scene {
             .with_spot(Vec3::new(0.0, -1.0, -0.6), 18f32.to_radians(), 12.0)
             .unwrap(),
     ];
-    Scene { mesh, material_of, materials, lights, eye: Vec3::new(0.0, 6.5, 10.5) }
+    let textured = (0..materials.len()).map(|k| k == 0).collect();
+    Scene { mesh, material_of, materials, textured, texture: Texture::tiles(), lights, eye: Vec3::new(0.0, 6.5, 10.5) }
 }
 
 /// Per stage wall time of one frame (zero where the path has no such stage).
@@ -173,7 +226,14 @@ pub fn naive(scene: &Scene, vis: &Visibility, stages: &mut Stages) -> Vec<u8> {
         let w = Vec3::new(vis.bary[0][i], vis.bary[1][i], vis.bary[2][i]);
         let normal = (nn[0] * w.x + nn[1] * w.y + nn[2] * w.z).normalize();
         let position = p[0] * w.x + p[1] * w.y + p[2] * w.z;
-        *c = lighting.shade(&scene.materials[scene.material_of[t as usize] as usize], position, normal);
+        let k = scene.material_of[t as usize] as usize;
+        *c = if scene.textured[k] {
+            // A texture on kd: the lit diffuse part times the texel.
+            let parts = lighting.shade_parts(&scene.materials[k], position, normal);
+            parts.ambient + scene.texture.sample(position) * parts.diffuse + parts.specular
+        } else {
+            lighting.shade(&scene.materials[k], position, normal)
+        };
     }
     let t1 = Instant::now();
     let mut out = vec![0; n * 3];
@@ -277,16 +337,32 @@ pub fn choose<'a>(scene: &Scene, lighting: &Lighting<'a>, spans: Spans<'_>) -> S
 }
 
 /// Shades the spans `k0..k1` of `spans` into `out` (the sorted samples from
-/// `spans.start[k0]`).
-fn shade_spans(spans: &Spans<'_>, k0: usize, k1: usize, out: [&mut [f32]; 3]) {
+/// `spans.start[k0]`); textured triangles look their albedo up per sample first.
+fn shade_spans(scene: &Scene, spans: &Spans<'_>, k0: usize, k1: usize, out: [&mut [f32]; 3]) {
     let base = spans.start[k0];
     let [r, g, b] = out;
+    let mut albedo: [Vec<f32>; 3] = Default::default();
     for k in k0..k1 {
         let (s, e) = (spans.start[k], spans.start[k + 1]);
         let bary = Soa3 { x: &spans.bary[0][s..e], y: &spans.bary[1][s..e], z: &spans.bary[2][s..e] };
+        let t = spans.visible[k] as usize;
+        let mut span = Span::new(bary);
+        if scene.textured[scene.material_of[t] as usize] {
+            let tri = scene.triangle(t);
+            for c in &mut albedo {
+                c.clear();
+            }
+            for i in 0..e - s {
+                let texel = scene.texture.index(tri.position_at(Vec3::new(bary.x[i], bary.y[i], bary.z[i])));
+                for (a, tex) in albedo.iter_mut().zip(&scene.texture.texels) {
+                    a.push(tex[texel]);
+                }
+            }
+            span = span.with_diffuse(SoaRgb { r: &albedo[0], g: &albedo[1], b: &albedo[2] });
+        }
         let (s, e) = (s - base, e - base);
         let out = SoaRgbMut { r: &mut r[s..e], g: &mut g[s..e], b: &mut b[s..e] };
-        spans.prepared[k].shade_span_at(Precision::Srgb8, bary.into(), out).unwrap();
+        spans.prepared[k].shade_span_at(Precision::Srgb8, span, out).unwrap();
     }
 }
 
@@ -314,7 +390,7 @@ pub fn crate_path(scene: &Scene, vis: &Visibility, stages: &mut Stages) -> (Vec<
     let mut sorted = [vec![0.0; total], vec![0.0; total], vec![0.0; total]];
     {
         let [r, g, b] = &mut sorted;
-        shade_spans(&spans, 0, spans.visible.len(), [r, g, b]);
+        shade_spans(scene, &spans, 0, spans.visible.len(), [r, g, b]);
     }
     let planes = scatter(&spans, &sorted, pixels);
     let t3 = Instant::now();
@@ -361,7 +437,7 @@ pub fn crate_path_par(scene: &Scene, vis: &Visibility, stages: &mut Stages) -> (
             groups.push((k0, k1, [r0, g0, b0]));
             k0 = k1;
         }
-        groups.into_par_iter().for_each(|(k0, k1, out)| shade_spans(&spans, k0, k1, out));
+        groups.into_par_iter().for_each(|(k0, k1, out)| shade_spans(scene, &spans, k0, k1, out));
     }
     let planes = scatter(&spans, &sorted, pixels);
     let t3 = Instant::now();
