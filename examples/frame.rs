@@ -83,6 +83,9 @@ fn main() -> Result<(), Box<dyn Error>> {
         a.height,
         a.rounds
     );
+    if cfg!(debug_assertions) {
+        println!("(debug build: the timings below mean nothing; use --release to measure)");
+    }
     let mut naive_rounds = Vec::new();
     let mut crate_rounds = Vec::new();
     #[cfg(feature = "rayon")]
