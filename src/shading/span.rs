@@ -352,15 +352,12 @@ fn phong_chunks<const N: usize>(
         let end = start + m;
         let chunk = span.slice(start, end);
         let w = [chunk.bary.x, chunk.bary.y, chunk.bary.z];
-        let [nx, ny, nz] = &mut n;
-        interpolate_normals(&p.normals, p.face, w, [&mut nx[..m], &mut ny[..m], &mut nz[..m]]);
-        let positions = if with_positions {
-            let [qx, qy, qz] = &mut q;
-            interpolate(&p.positions, w, [&mut qx[..m], &mut qy[..m], &mut qz[..m]]);
-            Some(Soa3 { x: &q[0][..m], y: &q[1][..m], z: &q[2][..m] })
-        } else {
-            None
-        };
+        {
+            let ([nx, ny, nz], [qx, qy, qz]) = (&mut n, &mut q);
+            let q = with_positions.then_some([&mut qx[..m], &mut qy[..m], &mut qz[..m]]);
+            interpolate_chunk(p, w, [&mut nx[..m], &mut ny[..m], &mut nz[..m]], q);
+        }
+        let positions = with_positions.then(|| Soa3 { x: &q[0][..m], y: &q[1][..m], z: &q[2][..m] });
         let samples = Samples {
             normals: Soa3 { x: &n[0][..m], y: &n[1][..m], z: &n[2][..m] },
             positions,
@@ -373,8 +370,24 @@ fn phong_chunks<const N: usize>(
     Ok(())
 }
 
+/// The normals (and positions if `q` is given) of one chunk, compiled for AVX-512, AVX2 and
+/// the baseline and picked at run time as the batch loop is (`multiversion`): a default
+/// build is SSE2 only, which made this the span's largest cost. No FMA contraction happens
+/// (Rust never fuses), so every clone gives the same bits as `Triangle::normal_at`.
+#[multiversion::multiversion(targets(
+    "x86_64+avx512f+avx512vl+avx512dq+avx512bw+avx2+fma+bmi1+bmi2+lzcnt+popcnt",
+    "x86_64+avx2+fma+bmi1+bmi2+lzcnt+popcnt",
+    "aarch64+neon",
+))]
+fn interpolate_chunk(p: &PhongShading<'_>, w: [&[f32]; 3], n: [&mut [f32]; 3], q: Option<[&mut [f32]; 3]>) {
+    interpolate_normals(&p.normals, p.face, w, n);
+    if let Some(q) = q {
+        interpolate(&p.positions, w, q);
+    }
+}
+
 /// `v = (v₀·w₀ + v₁·w₁) + v₂·w₂` per component, the order of `Triangle::position_at`.
-#[inline]
+#[inline(always)]
 fn interpolate(v: &[Vec3; 3], w: [&[f32]; 3], out: [&mut [f32]; 3]) {
     for (k, o) in out.into_iter().enumerate() {
         let (a, b, c) = (v[0][k], v[1][k], v[2][k]);
@@ -388,19 +401,25 @@ fn interpolate(v: &[Vec3; 3], w: [&[f32]; 3], out: [&mut [f32]; 3]) {
 /// infinite), exactly the test of `Triangle::normal_at` on the same operations; a NaN `m`
 /// is kept (the batch then gives NaN, as `at` does). `m` is left unnormalised: the batch
 /// loop normalises every normal anyway.
-#[inline]
+#[inline(always)]
 fn interpolate_normals(normals: &[Vec3; 3], face: Vec3, w: [&[f32]; 3], out: [&mut [f32]; 3]) {
+    let [n0, n1, n2] = *normals;
     let [ox, oy, oz] = out;
-    interpolate(normals, w, [&mut *ox, &mut *oy, &mut *oz]);
-    for i in 0..ox.len() {
-        let (x, y, z) = (ox[i], oy[i], oz[i]);
+    // One fused pass over zipped slices (no indexing, so no bounds checks in the way of
+    // the vectoriser).
+    let outs = ox.iter_mut().zip(oy.iter_mut()).zip(oz.iter_mut());
+    let weights = w[0].iter().zip(w[1]).zip(w[2]);
+    for (((ox, oy), oz), ((&w0, &w1), &w2)) in outs.zip(weights) {
+        let x = n0.x * w0 + n1.x * w1 + n2.x * w2;
+        let y = n0.y * w0 + n1.y * w1 + n2.y * w2;
+        let z = n0.z * w0 + n1.z * w1 + n2.z * w2;
         let len2 = x * x + y * y + z * z;
-        let scale = w[0][i].abs() + w[1][i].abs() + w[2][i].abs();
+        let scale = w0.abs() + w1.abs() + w2.abs();
         // `!(a <= b)` rather than `a > b`: NaN keeps `m`.
         let keep = !(len2 <= CANCELLED * scale * scale || len2 == f32::INFINITY);
-        ox[i] = if keep { x } else { face.x };
-        oy[i] = if keep { y } else { face.y };
-        oz[i] = if keep { z } else { face.z };
+        *ox = if keep { x } else { face.x };
+        *oy = if keep { y } else { face.y };
+        *oz = if keep { z } else { face.z };
     }
 }
 
