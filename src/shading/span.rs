@@ -11,8 +11,9 @@
 //! | [`Gouraud`](super::Gouraud) | `w₀·C₀ + w₁·C₁ + w₂·C₂`, the same operations as `at` |
 //! | [`PhongShading`](super::PhongShading) | `N = Σ wᵢ·nᵢ` (the face normal where it cancels), `P = Σ wᵢ·pᵢ`, then [`batch::shade`] |
 //!
-//! Phong shading interpolates [`SPAN_CHUNK`] samples at a time into stack buffers (plain lane
-//! loops the compiler vectorises, the same operations in the same order as
+//! Phong shading interpolates [`SPAN_CHUNK`] samples at a time into stack buffers (one fused
+//! loop the compiler vectorises, compiled for AVX-512, AVX2 and the baseline and picked at
+//! run time like the batch loop; the same operations in the same order as
 //! [`Triangle::normal_at`](super::Triangle::normal_at), so the cancelling-normal test picks
 //! the face normal for exactly the same samples) and hands each chunk to the batch loop,
 //! which normalises `N`. Positions are interpolated only when the scene reads them (a point
