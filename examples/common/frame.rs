@@ -15,7 +15,7 @@
 //! - (b) the crate's path: pixels bucketed by triangle; per visible triangle
 //!   [`Scheme::cheapest`] and [`Scheme::prepare`]; the triangle's pixels as one span through
 //!   [`Prepared::shade_span_at`] (the batch loop, `Precision::Srgb8`; the ground's texels
-//!   as the span's per-sample albedo); then the encode.
+//!   as the span's per-sample albedo); then the batch sRGB encoder [`srgb::encode_rgb8`].
 
 use super::mesh::{self, Mesh};
 use super::raster::Camera;
@@ -24,7 +24,7 @@ use glam::Vec3;
 use phong::batch::{Soa3, SoaRgb, SoaRgbMut};
 use phong::power::Precision;
 use phong::shading::{Prepared, Scheme, Span, Triangle};
-use phong::srgb::Srgb8;
+use phong::srgb::{self, Srgb8};
 use phong::{Light, Lighting, Lobe, Material, Rgb, Viewer};
 use std::time::{Duration, Instant};
 
@@ -203,12 +203,10 @@ pub fn raster(scene: &Scene, width: u32, height: u32) -> Visibility {
     visibility::rasterise(&scene.camera(width, height), &scene.mesh, width, height)
 }
 
-/// Encodes linear planes to `[r, g, b, ...]` bytes, one [`Srgb8::from_linear`] per pixel.
+/// Encodes linear planes to `[r, g, b, ...]` bytes with the batch encoder
+/// ([`srgb::encode_rgb8`]: the same bytes as [`Srgb8::from_linear`]).
 fn encode_planes(planes: [&[f32]; 3], out: &mut [u8]) {
-    for (i, px) in out.chunks_exact_mut(3).enumerate() {
-        let c = Srgb8::from_linear(Rgb::new(planes[0][i], planes[1][i], planes[2][i]));
-        px.copy_from_slice(&<[u8; 3]>::from(c));
-    }
+    srgb::encode_rgb8(planes[0], planes[1], planes[2], out).unwrap();
 }
 
 /// Path (a): per pixel, exact Phong shading with `Lighting::shade`, then `Srgb8::from_linear`.
