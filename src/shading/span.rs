@@ -431,16 +431,16 @@ mod tests {
     use crate::shading::{Scheme, Triangle};
     use crate::{Light, Material};
 
-    fn run(p: &Prepared<'_>, w: [&[f32]; 3]) -> Vec<Rgb> {
-        let n = w[0].len();
-        let (mut r, mut g, mut b) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
+    /// The span of `N` samples (arrays: these tests also run without `std`).
+    fn run<const N: usize>(p: &Prepared<'_>, w: [&[f32; N]; 3]) -> [Rgb; N] {
+        let (mut r, mut g, mut b) = ([0.0; N], [0.0; N], [0.0; N]);
         p.shade_span(
             &Exact::new(1.0),
             Soa3 { x: w[0], y: w[1], z: w[2] }.into(),
             SoaRgbMut { r: &mut r, g: &mut g, b: &mut b },
         )
         .unwrap();
-        (0..n).map(|i| Rgb::new(r[i], g[i], b[i])).collect()
+        core::array::from_fn(|i| Rgb::new(r[i], g[i], b[i]))
     }
 
     #[test]
@@ -452,14 +452,14 @@ mod tests {
         let m = Material::new(Rgb::BLACK, Rgb::WHITE, Rgb::BLACK, 1.0).unwrap();
         let t = Triangle::new([Vec3::ZERO, Vec3::X, Vec3::Y], [Vec3::Z; 3]);
         // More samples than one chunk, so the second chunk's positions are checked too.
-        let count = SPAN_CHUNK + 3;
-        let w1: Vec<f32> = (0..count).map(|i| i as f32 / (count - 1) as f32).collect();
-        let w0: Vec<f32> = w1.iter().map(|x| 1.0 - x).collect();
-        let w2 = vec![0.0; count];
+        const COUNT: usize = SPAN_CHUNK + 3;
+        let w1: [f32; COUNT] = core::array::from_fn(|i| i as f32 / (COUNT - 1) as f32);
+        let w0 = w1.map(|x| 1.0 - x);
+        let w2 = [0.0; COUNT];
         let c = run(&Scheme::Phong.prepare(&s, &m, &t), [&w0, &w1, &w2]);
         for (i, c) in c.iter().enumerate() {
             let x = w1[i];
-            let want = 1.0 / ((x - 0.5) * (x - 0.5) + 1.0).sqrt();
+            let want = 1.0 / crate::math::sqrt((x - 0.5) * (x - 0.5) + 1.0);
             assert!((c.r - want).abs() < 1e-5, "sample {i} at x = {x}: {} vs {want}", c.r);
         }
     }
@@ -471,13 +471,13 @@ mod tests {
         let m = Material::new(Rgb::BLACK, Rgb::WHITE, Rgb::BLACK, 1.0).unwrap();
         // N·L = 1, 0 (facing away) and 0.8 at the corners; the face normal is +z.
         let t = Triangle::new([Vec3::ZERO, Vec3::X, Vec3::Y], [Vec3::Z, Vec3::NEG_Z, Vec3::new(0.6, 0.0, 0.8)]);
-        let w = [&[0.5, 0.0, 0.25][..], &[0.5, 0.0, 0.25][..], &[0.0, 1.0, 0.5][..]];
+        let w = [&[0.5, 0.0, 0.25], &[0.5, 0.0, 0.25], &[0.0, 1.0, 0.5]];
         let g = run(&Scheme::Gouraud.prepare(&s, &m, &t), w);
         // 0.5·1 + 0.5·0 = 0.5; 0.8; 0.25 + 0 + 0.4 = 0.65.
         assert_eq!(g[0].r, 0.5);
         assert!((g[1].r - 0.8).abs() < 1e-6 && (g[2].g - 0.65).abs() < 1e-6, "{g:?}");
         let f = run(&Scheme::Flat.prepare(&s, &m, &t), w);
-        assert_eq!(f, vec![Rgb::WHITE; 3]);
+        assert_eq!(f, [Rgb::WHITE; 3]);
     }
 
     #[test]
