@@ -12,14 +12,18 @@ use super::{BatchError, Samples, SoaRgbMut, check_lengths, shade, shade_kernel};
 use crate::power::{Kernel, PowerKernel, Precision};
 use crate::{Lighting, Material};
 
-/// Samples per parallel task: 4096 samples are 96 KiB of normals and positions and 48 KiB
-/// of output, which stay in a core's L2 cache while it shades them, and long enough that
-/// a task's cost (the batch call's set-up and `rayon`'s scheduling, a few µs) is under 1 %.
+/// The smallest parallel task, and the unit tasks are made of: 4096 samples are 96 KiB of
+/// normals and positions and 48 KiB of output, which stay in a core's L2 cache while it
+/// shades them, and long enough that a task's cost (the batch call's set-up and `rayon`'s
+/// scheduling, a few µs) is under 1 %. Long slices go in four tasks per thread (whole
+/// multiples of this), so that from 2¹⁶ samples per task the batch path streams its
+/// outputs as one serial call would (measured: 2²⁰ samples of the sun scene ran at 0.74×
+/// the serial call in 4096-sample tasks, 1.0× in these, on the loaded 2-core VM).
 pub const PAR_CHUNK: usize = 4096;
 
 /// [`shade`] on every core: the slices of `samples` (normals, and positions and per-sample
-/// albedo if given) are cut into chunks of [`PAR_CHUNK`] samples that
-/// run in parallel on `rayon`'s global pool.
+/// albedo if given) are cut into chunks of a multiple of [`PAR_CHUNK`] samples (four per
+/// thread for long slices) that run in parallel on `rayon`'s global pool.
 ///
 /// Same inputs, outputs and errors as [`shade`], and the same bits in `out` (each sample's
 /// value does not depend on the split). Errors are found before anything is written.
@@ -104,12 +108,17 @@ fn par_run(
     if len <= PAR_CHUNK {
         return serial(samples, out);
     }
+    // Long slices in larger pieces (four per thread, whole blocks of `PAR_CHUNK`): from 2¹⁶
+    // samples on, each serial call then takes the batch path's streaming mode (outputs
+    // aligned to cache lines), as one serial call over the whole slice would.
+    let pieces = 4 * rayon::current_num_threads();
+    let chunk = len.div_ceil(pieces).next_multiple_of(PAR_CHUNK).max(PAR_CHUNK);
     let SoaRgbMut { r, g, b } = out;
-    (r.par_chunks_mut(PAR_CHUNK), g.par_chunks_mut(PAR_CHUNK), b.par_chunks_mut(PAR_CHUNK))
+    (r.par_chunks_mut(chunk), g.par_chunks_mut(chunk), b.par_chunks_mut(chunk))
         .into_par_iter()
         .enumerate()
         .try_for_each(|(i, (r, g, b))| {
-            let start = i * PAR_CHUNK;
+            let start = i * chunk;
             serial(samples.slice(start..start + r.len()), SoaRgbMut { r, g, b })
         })
 }
