@@ -55,6 +55,8 @@
 // Top-down: the entry points here, then the prepared scene, the choice of loop, the loop
 // and its per-sample path, then the instruction sets the loop is written over.
 mod isa;
+#[cfg(feature = "rayon")]
+mod par;
 mod rare;
 mod registers;
 mod scene;
@@ -64,6 +66,10 @@ mod x86;
 
 use crate::power::{Kernel, PowerKernel, Precision};
 use crate::{Lighting, Material};
+
+#[cfg(feature = "rayon")]
+#[cfg_attr(docsrs, doc(cfg(feature = "rayon")))]
+pub use par::{PAR_CHUNK, par_shade, par_shade_at};
 
 /// Three `f32` slices holding the x, y and z components of a list of vectors
 /// (structure of arrays). All three must have the same length.

@@ -1,7 +1,7 @@
 //! Flat shading: one colour for the whole face.
 
 use super::triangle::Triangle;
-use crate::{Lighting, Material, Rgb};
+use crate::{Lighting, Material, Rgb, ShadeParts};
 use glam::Vec3;
 
 /// Flat shading, prepared: the model evaluated once per face, the same colour everywhere.
@@ -37,6 +37,9 @@ use glam::Vec3;
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Flat {
     color: Rgb,
+    /// The colour's ambient, diffuse and specular parts (`color` is `parts.total()`), for
+    /// spans with per-sample albedo.
+    pub(super) parts: ShadeParts,
 }
 
 impl Flat {
@@ -57,7 +60,7 @@ impl Flat {
     /// ```
     #[must_use]
     pub fn new(lighting: &Lighting<'_>, material: &Material, triangle: &Triangle) -> Flat {
-        Flat { color: lighting.shade(material, triangle.centroid(), triangle.face_normal()) }
+        Flat::from_parts(lighting.shade_parts(material, triangle.centroid(), triangle.face_normal()))
     }
 
     /// OpenGL-style flat shading: the colour of the provoking vertex, lit at its position
@@ -84,7 +87,12 @@ impl Flat {
     pub fn provoking(lighting: &Lighting<'_>, material: &Material, triangle: &Triangle, vertex: usize) -> Flat {
         let i = vertex.min(2);
         let (normals, _) = triangle.unit_normals();
-        Flat { color: lighting.shade(material, triangle.positions[i], normals[i]) }
+        Flat::from_parts(lighting.shade_parts(material, triangle.positions[i], normals[i]))
+    }
+
+    /// `shade_parts(..).total()` is `shade(..)` bit for bit.
+    fn from_parts(parts: ShadeParts) -> Flat {
+        Flat { color: parts.total(), parts }
     }
 
     /// The face's colour (linear RGB, unclamped, as [`Lighting::shade`] returns it).

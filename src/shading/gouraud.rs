@@ -1,7 +1,7 @@
 //! Gouraud shading: the model at the three vertices, the colours interpolated.
 
 use super::triangle::Triangle;
-use crate::{Lighting, Material, Rgb};
+use crate::{Lighting, Material, Rgb, ShadeParts};
 use glam::Vec3;
 
 /// Gouraud shading (1971), prepared: the three vertex colours, interpolated per sample.
@@ -34,6 +34,9 @@ use glam::Vec3;
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Gouraud {
     colors: [Rgb; 3],
+    /// The vertex colours' ambient, diffuse and specular parts (`colors[i]` is
+    /// `parts[i].total()`), for spans with per-sample albedo.
+    pub(super) parts: [ShadeParts; 3],
 }
 
 impl Gouraud {
@@ -51,13 +54,9 @@ impl Gouraud {
     pub fn new(lighting: &Lighting<'_>, material: &Material, triangle: &Triangle) -> Gouraud {
         let (n, _) = triangle.unit_normals();
         let p = triangle.positions;
-        Gouraud {
-            colors: [
-                lighting.shade(material, p[0], n[0]),
-                lighting.shade(material, p[1], n[1]),
-                lighting.shade(material, p[2], n[2]),
-            ],
-        }
+        // `shade_parts(..).total()` is `shade(..)` bit for bit.
+        let parts = [0, 1, 2].map(|i| lighting.shade_parts(material, p[i], n[i]));
+        Gouraud { colors: parts.map(|q| q.total()), parts }
     }
 
     /// The three vertex colours `C₀, C₁, C₂` (linear, unclamped).
