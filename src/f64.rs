@@ -9,7 +9,14 @@
 //!
 //! Use it to check f32 results: widen the f32 scene with the `From` conversions below
 //! (which copy the stored, already-normalised f32 values exactly, so both evaluate the
-//! same scene), shade both, and compare. [`Lobe`] is shared by both APIs.
+//! same scene), shade both, and compare. [`Lobe`] is shared by both APIs. The other way,
+//! [`Rgb::to_f32`], [`Viewer::to_f32`], [`Material::to_f32`] and [`Light::to_f32`] narrow
+//! a value of the twin to the f32 API, rounding each number to the nearest f32; the last
+//! two re-validate, since a number beyond `f32::MAX` rounds to ∞.
+//!
+//! **Import it under another name**, as below: `use phong::f64;` would shadow the
+//! primitive type's module in that scope, and `f64::consts::PI` or `f64::EPSILON` would
+//! then look inside this module and fail to resolve.
 //!
 //! ```
 //! use phong::{f64 as reference, Light, Lighting, Material, Rgb, Viewer};
@@ -57,7 +64,7 @@ pub use crate::lobe::Lobe;
 pub use error::{LightError, MaterialError, ParameterError};
 pub use light::{Attenuation, Incident, Light, Source, Spot};
 pub use lighting::{Lighting, ShadeParts};
-pub use material::Material;
+pub use material::{Material, MaterialBuilder};
 pub use mtl::{Mtl, MtlError};
 pub use rgb::Rgb;
 pub use viewer::Viewer;
@@ -134,4 +141,111 @@ impl From<crate::Viewer> for Viewer {
             crate::Viewer::Local(e) => Viewer::Local(e.as_dvec3()),
         }
     }
+}
+
+// Narrowing conversions to the f32 API: each number rounded to the nearest f32 (`as f32`).
+
+impl Rgb {
+    /// The colour in the f32 API, each channel rounded to the nearest f32.
+    ///
+    /// Channels beyond ±`f32::MAX` become ±∞ (an [`Rgb`] may hold any value); NaN stays NaN.
+    ///
+    /// ```
+    /// use phong::f64 as reference;
+    /// assert_eq!(reference::Rgb::new(0.5, 0.25, 1.0).to_f32(), phong::Rgb::new(0.5, 0.25, 1.0));
+    /// assert_eq!(reference::Rgb::splat(1e300).to_f32().r, f32::INFINITY);
+    /// ```
+    #[must_use]
+    pub fn to_f32(self) -> crate::Rgb {
+        #[allow(clippy::cast_possible_truncation, reason = "narrowing to f32 is what this function is for")]
+        crate::Rgb::new(self.r as f32, self.g as f32, self.b as f32)
+    }
+}
+
+impl Viewer {
+    /// The viewer in the f32 API, its direction or eye position rounded to f32.
+    ///
+    /// ```
+    /// use phong::{f64 as reference, glam::{DVec3, Vec3}};
+    /// let v = reference::Viewer::Local(DVec3::new(0.0, 1.5, 4.0)).to_f32();
+    /// assert_eq!(v, phong::Viewer::Local(Vec3::new(0.0, 1.5, 4.0)));
+    /// ```
+    #[must_use]
+    pub fn to_f32(self) -> crate::Viewer {
+        match self {
+            Viewer::Infinite(d) => crate::Viewer::Infinite(d.as_vec3()),
+            Viewer::Local(e) => crate::Viewer::Local(e.as_vec3()),
+        }
+    }
+}
+
+impl Material {
+    /// The material in the f32 API: every reflectance and the shininess rounded to f32,
+    /// emission and lobe kept, then validated again as [`crate::Material::builder`] does.
+    ///
+    /// Errors: [`crate::MaterialError`] naming the field when a value rounds to ∞ (it is
+    /// above `f32::MAX ≈ 3.4·10³⁸`). A value this twin accepted is otherwise finite and
+    /// ≥ 0, and stays so.
+    ///
+    /// ```
+    /// use phong::{f64 as reference, Rgb};
+    /// let m = reference::Material::default().with_emission(reference::Rgb::splat(0.5))?;
+    /// let narrow = m.to_f32()?;
+    /// assert_eq!(narrow.emission(), Rgb::splat(0.5));
+    /// assert_eq!(narrow.shininess(), 30.0);
+    /// let huge = reference::Material::builder().shininess(1e300).build()?;
+    /// assert_eq!(huge.to_f32().unwrap_err().field(), "shininess");
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
+    pub fn to_f32(&self) -> Result<crate::Material, crate::MaterialError> {
+        crate::Material::builder()
+            .ambient(self.ambient.to_f32())
+            .diffuse(self.diffuse.to_f32())
+            .specular(self.specular.to_f32())
+            .emission(self.emission.to_f32())
+            .shininess(narrow(self.shininess))
+            .lobe(self.lobe)
+            .build()
+    }
+}
+
+impl Light {
+    /// The light in the f32 API, rebuilt through the f32 constructors from its values
+    /// rounded to f32: [`crate::Light::directional`] or [`crate::Light::point`],
+    /// [`with_attenuation`](crate::Light::with_attenuation) and
+    /// [`with_spot`](crate::Light::with_spot), so directions are normalised again in f32
+    /// and every value is validated again.
+    ///
+    /// Errors: [`crate::LightError`] when an attenuation coefficient or the spot's
+    /// exponent rounds to ∞ (is above `f32::MAX`).
+    ///
+    /// ```
+    /// use phong::{f64 as reference, glam::{DVec3, Vec3}, Rgb, Source};
+    /// let l = reference::Light::point(DVec3::new(0.0, 2.0, 0.0), reference::Rgb::WHITE)
+    ///     .with_attenuation(1.0, 0.5, 0.25)?;
+    /// let narrow = l.to_f32()?;
+    /// assert_eq!(narrow.source(), Source::Point { position: Vec3::new(0.0, 2.0, 0.0) });
+    /// assert_eq!(narrow.attenuation().linear, 0.5);
+    /// assert_eq!(narrow.color(), Rgb::WHITE);
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
+    pub fn to_f32(&self) -> Result<crate::Light, crate::LightError> {
+        let color = self.color.to_f32();
+        let light = match self.source {
+            Source::Directional { to_light } => crate::Light::directional(to_light.as_vec3(), color),
+            Source::Point { position } => crate::Light::point(position.as_vec3(), color),
+        };
+        let a = self.attenuation;
+        let light = light.with_attenuation(narrow(a.constant), narrow(a.linear), narrow(a.quadratic))?;
+        match self.spot {
+            Some(s) => light.with_spot(s.direction.as_vec3(), narrow(s.cutoff), narrow(s.exponent)),
+            None => Ok(light),
+        }
+    }
+}
+
+/// `x` rounded to the nearest f32 (±∞ beyond ±`f32::MAX`).
+#[allow(clippy::cast_possible_truncation, reason = "narrowing to f32 is what this function is for")]
+fn narrow(x: f64) -> f32 {
+    x as f32
 }

@@ -2,8 +2,7 @@
 //! RGB, lights and the sum over lights, as pure `no_std` functions on [`glam`] vectors.
 //!
 //! ```
-//! use phong::{Light, Lighting, Material, Rgb, Viewer, srgb::Srgb8};
-//! use glam::Vec3;
+//! use phong::{Light, Lighting, Material, Rgb, Viewer, glam::Vec3, srgb::Srgb8};
 //!
 //! let lights = [Light::directional(Vec3::new(1.0, 1.0, 1.0), Rgb::WHITE)];
 //! let scene = Lighting::new(Rgb::splat(0.1), &lights, Viewer::Infinite(Vec3::Z));
@@ -52,7 +51,14 @@
 //!
 //! # Precision
 //! The crate root is f32. [`f64`](mod@f64) is the same API in f64, compiled from the same
-//! sources: the numerical reference to check f32 results against.
+//! sources: the numerical reference to check f32 results against. Import it under another
+//! name, `use phong::f64 as reference;`: a plain `use phong::f64;` shadows the primitive
+//! type's module in that scope, so `f64::consts::PI` or `f64::EPSILON` stop resolving.
+//! `From` widens f32 values into the twin exactly; `to_f32` narrows them back.
+//!
+//! # glam
+//! The API takes glam **0.34** vectors; the crate re-exports that glam as
+//! [`phong::glam`](glam), so `use phong::glam::Vec3;` always names the right version.
 //!
 //! # Features
 //! - `std` (default): maths from `std`.
@@ -93,6 +99,18 @@ pub mod f64;
 pub mod power;
 pub mod shading;
 pub mod srgb;
+
+/// The [`glam`] this crate's API is written in (glam **0.34**), re-exported.
+///
+/// Vectors passed to phong must be this glam's `Vec3`/`DVec3`: a `Vec3` of any other glam
+/// version is a different type (error E0308). Write `use phong::glam::Vec3;` instead of
+/// adding glam to your own `Cargo.toml`, or pin the same version there (`glam = "0.34"`).
+///
+/// ```
+/// use phong::glam::Vec3;
+/// assert_eq!(phong::reflection::lambert(Vec3::Z, Vec3::Z), 1.0);
+/// ```
+pub use glam;
 
 pub use gpu_material::GpuMaterial;
 pub use single::*;

@@ -10,7 +10,8 @@
 //! result on the way out.
 
 use super::real::{Real, Vec3};
-use core::ops::{Add, AddAssign, Mul, MulAssign, Sub, SubAssign};
+use core::iter::Sum;
+use core::ops::{Add, AddAssign, Div, DivAssign, Mul, MulAssign, Sub, SubAssign};
 
 /// A colour (or a per-channel factor) in linear RGB.
 ///
@@ -26,7 +27,8 @@ use core::ops::{Add, AddAssign, Mul, MulAssign, Sub, SubAssign};
 /// [`Srgb8`](crate::srgb::Srgb8), converted only at the edges.
 ///
 /// Arithmetic is component-wise: `a + b` adds lights, `a * b` is the Hadamard product
-/// `a ⊙ b` (a light seen through a reflectance), `a * s` scales by a scalar.
+/// `a ⊙ b` (a light seen through a reflectance), `a * s` and `a / s` scale by a scalar,
+/// and an iterator of colours [`sum`](Iterator::sum)s to their total.
 ///
 /// ```
 /// use phong::Rgb;
@@ -34,6 +36,9 @@ use core::ops::{Add, AddAssign, Mul, MulAssign, Sub, SubAssign};
 /// let kd = Rgb::splat(0.5);
 /// assert_eq!(light * kd, Rgb::new(0.5, 0.25, 0.125));
 /// assert_eq!(light + light, light * 2.0);
+/// assert_eq!(light / 2.0, Rgb::new(0.5, 0.25, 0.125));
+/// let total: Rgb = [light, light, Rgb::WHITE].into_iter().sum();
+/// assert_eq!(total, Rgb::new(3.0, 2.0, 1.5));
 /// ```
 ///
 /// sRGB bytes are a different type, and the compiler keeps them apart:
@@ -86,7 +91,9 @@ impl Rgb {
 
     /// A grey: all three channels equal to `v`.
     ///
-    /// This is how the seed's scalar `ks` becomes a colour: `Rgb::splat(ks)`.
+    /// This is how a scalar specular reflectance `ks` (one number for all channels, as the
+    /// classic model has it: the highlight takes the light's colour) becomes a colour:
+    /// `Rgb::splat(ks)`.
     ///
     /// ```
     /// assert_eq!(phong::Rgb::splat(0.5), phong::Rgb::new(0.5, 0.5, 0.5));
@@ -161,6 +168,46 @@ impl Rgb {
     #[inline(always)]
     pub(crate) fn mul_limit(self, k: Rgb) -> Rgb {
         Rgb::new(mul_limit(self.r, k.r), mul_limit(self.g, k.g), mul_limit(self.b, k.b))
+    }
+
+    /// Linear interpolation `self·(1 − t) + other·t`, per channel.
+    ///
+    /// `t` in [0, 1] gives the colours between (what Gouraud shading does along an edge);
+    /// other values extrapolate. This form (not `self + (other − self)·t`) returns
+    /// exactly `self` at `t = 0` and exactly `other` at `t = 1`, and never overflows in
+    /// the difference of two large channels. NaN in either colour or in `t` gives NaN.
+    ///
+    /// ```
+    /// use phong::Rgb;
+    /// let (a, b) = (Rgb::new(0.0, 1.0, 0.5), Rgb::new(1.0, 0.0, 0.5));
+    /// assert_eq!(a.lerp(b, 0.25), Rgb::new(0.25, 0.75, 0.5));
+    /// assert_eq!(a.lerp(b, 1.0), b);
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn lerp(self, other: Rgb, t: Real) -> Rgb {
+        self * (1.0 - t) + other * t
+    }
+
+    /// Relative luminance `Y = 0.2126·r + 0.7152·g + 0.0722·b` of a linear colour.
+    ///
+    /// The coefficients are the `Y` row of the linear-RGB → CIE XYZ matrix for the
+    /// Rec. 709 primaries and D65 white, which sRGB shares: ITU-R BT.709-6 §3 and
+    /// IEC 61966-2-1 (sRGB). They sum to 1, so `WHITE` has luminance 1. Only meaningful
+    /// for linear values: applied to sRGB-encoded numbers it gives "luma", a different
+    /// quantity. In the units of the channels (HDR allowed); NaN in, NaN out.
+    ///
+    /// ```
+    /// use phong::Rgb;
+    /// assert_eq!(Rgb::new(0.0, 1.0, 0.0).luminance(), 0.7152);
+    /// assert!((Rgb::WHITE.luminance() - 1.0).abs() < 1e-6);
+    /// // By hand: 0.2126·0.5 + 0.7152·0.25 + 0.0722·1.0 = 0.1063 + 0.1788 + 0.0722 = 0.3573.
+    /// assert!((Rgb::new(0.5, 0.25, 1.0).luminance() - 0.3573).abs() < 1e-6);
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn luminance(self) -> Real {
+        0.2126 * self.r + 0.7152 * self.g + 0.0722 * self.b
     }
 
     /// `true` when any channel is NaN.
@@ -255,6 +302,37 @@ impl MulAssign<Real> for Rgb {
     }
 }
 
+impl Div<Real> for Rgb {
+    type Output = Rgb;
+    /// Divides every channel by `s` (an average: `sum / count`). `s = 0` gives ±∞ or NaN
+    /// per channel, as IEEE division does.
+    #[inline]
+    fn div(self, s: Real) -> Rgb {
+        Rgb::new(self.r / s, self.g / s, self.b / s)
+    }
+}
+
+impl DivAssign<Real> for Rgb {
+    #[inline]
+    fn div_assign(&mut self, s: Real) {
+        *self = *self / s;
+    }
+}
+
+impl Sum for Rgb {
+    /// The channel-wise total, from black: the light of all the sources together.
+    fn sum<I: Iterator<Item = Rgb>>(iter: I) -> Rgb {
+        iter.fold(Rgb::BLACK, Add::add)
+    }
+}
+
+impl<'a> Sum<&'a Rgb> for Rgb {
+    /// The channel-wise total of borrowed colours, from black.
+    fn sum<I: Iterator<Item = &'a Rgb>>(iter: I) -> Rgb {
+        iter.copied().sum()
+    }
+}
+
 impl From<[Real; 3]> for Rgb {
     /// `[r, g, b]` to a colour.
     #[inline]
@@ -338,6 +416,25 @@ mod tests {
         c *= b;
         c *= 2.0;
         assert_eq!(c, Rgb::splat(1.0));
+        assert_eq!(a / 2.0, Rgb::new(0.5, 1.0, 2.0));
+        c /= 4.0;
+        assert_eq!(c, Rgb::splat(0.25));
+    }
+
+    #[test]
+    fn sum_lerp_and_luminance_by_hand() {
+        let parts = [Rgb::new(1.0, 0.0, 0.5), Rgb::new(0.5, 2.0, 0.25), Rgb::new(0.25, 0.5, 0.25)];
+        assert_eq!(parts.iter().sum::<Rgb>(), Rgb::new(1.75, 2.5, 1.0));
+        assert_eq!(parts.into_iter().sum::<Rgb>(), Rgb::new(1.75, 2.5, 1.0));
+        assert_eq!(core::iter::empty::<Rgb>().sum::<Rgb>(), Rgb::BLACK);
+        let (a, b) = (Rgb::new(1.0, 0.0, 4.0), Rgb::new(0.0, 1.0, 2.0));
+        assert_eq!(a.lerp(b, 0.0), a);
+        assert_eq!(a.lerp(b, 1.0), b);
+        assert_eq!(a.lerp(b, 0.5), Rgb::new(0.5, 0.5, 3.0));
+        // One channel at a time isolates each coefficient.
+        assert_eq!(Rgb::new(1.0, 0.0, 0.0).luminance(), 0.2126);
+        assert_eq!(Rgb::new(0.0, 1.0, 0.0).luminance(), 0.7152);
+        assert_eq!(Rgb::new(0.0, 0.0, 1.0).luminance(), 0.0722);
     }
 
     #[test]

@@ -33,7 +33,7 @@ pub use crate::lobe::Lobe;
 pub use error::{LightError, MaterialError, ParameterError};
 pub use light::{Attenuation, Incident, Light, Source, Spot};
 pub use lighting::{Lighting, ShadeParts};
-pub use material::Material;
+pub use material::{Material, MaterialBuilder};
 pub use mtl::{Mtl, MtlError};
 pub use rgb::Rgb;
 pub use viewer::Viewer;
