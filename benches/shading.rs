@@ -71,7 +71,13 @@ fn naive_choice(s: &Lighting<'_>, m: &Material, t: &Triangle) -> Scheme {
 }
 
 fn bench(c: &mut Criterion) {
-    let m = Material::new(Rgb::splat(0.2), Rgb::new(0.7, 0.3, 0.2), Rgb::splat(0.5), 50.0).unwrap();
+    let m = Material::builder()
+        .ambient(Rgb::splat(0.2))
+        .diffuse(Rgb::new(0.7, 0.3, 0.2))
+        .specular(Rgb::splat(0.5))
+        .shininess(50.0)
+        .build()
+        .unwrap();
     let t = triangle(Vec3::new(0.3, 0.2, 0.93));
     let away = triangle(Vec3::new(-0.6, 0.78, 0.1));
     let sun = [Light::directional(Vec3::new(1.0, 1.0, 2.0), Rgb::WHITE)];

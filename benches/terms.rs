@@ -91,7 +91,12 @@ fn shade(c: &mut Criterion) {
     let mut g = c.benchmark_group("shade");
     g.throughput(Throughput::Elements(SAMPLES as u64));
     for lobe in [Lobe::BlinnPhong, Lobe::Phong] {
-        let m = Material::new(Rgb::splat(0.1), Rgb::new(0.7, 0.2, 0.2), Rgb::splat(0.5), SHININESS)
+        let m = Material::builder()
+            .ambient(Rgb::splat(0.1))
+            .diffuse(Rgb::new(0.7, 0.2, 0.2))
+            .specular(Rgb::splat(0.5))
+            .shininess(SHININESS)
+            .build()
             .unwrap()
             .with_lobe(lobe);
         for count in [1usize, 4, 16] {

@@ -19,7 +19,12 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         Light::directional(Vec3::new(-1.0, 1.0, 1.0), Rgb::new(0.6, 0.4, 0.2)),
     ];
     let scene = Lighting::new(Rgb::splat(0.2), &lights, Viewer::OPENGL_DEFAULT);
-    let plastic = Material::new(Rgb::splat(0.2), Rgb::new(0.8, 0.1, 0.1), Rgb::splat(0.5), 40.0)?;
+    let plastic = Material::builder()
+        .ambient(Rgb::splat(0.2))
+        .diffuse(Rgb::new(0.8, 0.1, 0.1))
+        .specular(Rgb::splat(0.5))
+        .shininess(40.0)
+        .build()?;
     let v = Vec3::Z;
     let l = Vec3::new(0.0, 0.6, 0.8); // 36.87° from +z: the mirror direction of V is at 36.87° too
 

@@ -207,7 +207,14 @@ fn random_scene(rng: &mut SmallRng, t: &Triangle, n0: Vec3) -> Scene {
     let ks = Rgb::splat(rng.random_range(0.0..1.0));
     let n = if rng.random_bool(0.1) { rng.random_range(0.0..2.0) } else { log_uniform(rng, 1.0, 1000.0) };
     let lobe = if rng.random_bool(0.5) { Lobe::BlinnPhong } else { Lobe::Phong };
-    let material = Material::new(Rgb::splat(rng.random_range(0.0..0.3)), kd, ks, n).unwrap().with_lobe(lobe);
+    let material = Material::builder()
+        .ambient(Rgb::splat(rng.random_range(0.0..0.3)))
+        .diffuse(kd)
+        .specular(ks)
+        .shininess(n)
+        .build()
+        .unwrap()
+        .with_lobe(lobe);
     Scene { lights, ambient: Rgb::splat(rng.random_range(0.0..0.3)), viewer, material }
 }
 
@@ -304,7 +311,13 @@ fn main() {
                 ("point light, eye at (0,0,4)", &lights_point[..], Viewer::Local(Vec3::new(0.0, 0.0, 4.0))),
             ] {
                 let lighting = Lighting::new(Rgb::splat(0.1), lights, viewer);
-                let m = Material::new(Rgb::splat(0.2), Rgb::new(0.7, 0.3, 0.2), Rgb::splat(0.5), n).unwrap();
+                let m = Material::builder()
+                    .ambient(Rgb::splat(0.2))
+                    .diffuse(Rgb::new(0.7, 0.3, 0.2))
+                    .specular(Rgb::splat(0.5))
+                    .shininess(n)
+                    .build()
+                    .unwrap();
                 let mut tally = Tally::default();
                 for t in &mesh {
                     let chosen = Scheme::cheapest(&lighting, &m, t, TOLERANCE);

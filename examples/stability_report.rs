@@ -112,7 +112,13 @@ fn section1() {
     let grid = bary_grid(60);
     let mut thresholds = Vec::new();
     for n in [10.0f32, 50.0, 100.0, 500.0, 1000.0] {
-        let m = Material::new(Rgb::BLACK, Rgb::BLACK, Rgb::WHITE, n).unwrap();
+        let m = Material::builder()
+            .ambient(Rgb::BLACK)
+            .diffuse(Rgb::BLACK)
+            .specular(Rgb::WHITE)
+            .shininess(n)
+            .build()
+            .unwrap();
         let m64 = r64::Material::from(m);
         let edge_error = |alpha: f64| {
             let (a, b) = (f32v(at_angle(alpha / 2.0 / DEG)), f32v(at_angle(-alpha / 2.0 / DEG)));
@@ -177,8 +183,20 @@ fn section2() {
     let scene = Lighting::new(Rgb::BLACK, &lights, viewer);
     let l64 = [r64::Light::from(lights[0])];
     let s64 = r64::Lighting::new(r64::Rgb::BLACK, &l64, viewer.into());
-    let diffuse = Material::new(Rgb::BLACK, Rgb::WHITE, Rgb::BLACK, 1.0).unwrap();
-    let shiny = Material::new(Rgb::BLACK, Rgb::BLACK, Rgb::WHITE, 50.0).unwrap();
+    let diffuse = Material::builder()
+        .ambient(Rgb::BLACK)
+        .diffuse(Rgb::WHITE)
+        .specular(Rgb::BLACK)
+        .shininess(1.0)
+        .build()
+        .unwrap();
+    let shiny = Material::builder()
+        .ambient(Rgb::BLACK)
+        .diffuse(Rgb::BLACK)
+        .specular(Rgb::WHITE)
+        .shininess(50.0)
+        .build()
+        .unwrap();
     let grid = bary_grid(60);
     for theta_deg in [0.5, 1.0, 2.0, 5.0, 10.0, 20.0] {
         let theta: f64 = theta_deg * DEG;
@@ -566,7 +584,13 @@ fn section9() {
     println!("lobe is 1), kd = 0.5, ks = 0.5: f32 `shade` against the f64 twin (exact range).\n");
     header(&["I", "f32 red", "f64 red", "relative error"]);
     let l = Vec3::new(0.6, 0.0, 0.8);
-    let m = Material::new(Rgb::BLACK, Rgb::splat(0.5), Rgb::splat(0.5), 10.0).unwrap();
+    let m = Material::builder()
+        .ambient(Rgb::BLACK)
+        .diffuse(Rgb::splat(0.5))
+        .specular(Rgb::splat(0.5))
+        .shininess(10.0)
+        .build()
+        .unwrap();
     for i in [1.0f32, 1e30, 1e38, 3e38, f32::MAX] {
         let lights = [Light::directional(l, Rgb::splat(i))];
         let viewer = Viewer::Infinite(Vec3::new(-0.6, 0.0, 0.8));
@@ -578,7 +602,13 @@ fn section9() {
     }
     // Intermediate overflow: the per-light terms are summed before kd multiplies them.
     let three = [Light::directional(l, Rgb::splat(2e38)); 3];
-    let kd = Material::new(Rgb::BLACK, Rgb::splat(0.25), Rgb::BLACK, 1.0).unwrap();
+    let kd = Material::builder()
+        .ambient(Rgb::BLACK)
+        .diffuse(Rgb::splat(0.25))
+        .specular(Rgb::BLACK)
+        .shininess(1.0)
+        .build()
+        .unwrap();
     let c = Lighting::new(Rgb::BLACK, &three, Viewer::OPENGL_DEFAULT).shade(&kd, Vec3::ZERO, Vec3::Z);
     let l64: Vec<r64::Light> = three.iter().map(|x| (*x).into()).collect();
     let c64 = r64::Lighting::new(r64::Rgb::BLACK, &l64, Viewer::OPENGL_DEFAULT.into()).shade(
@@ -590,7 +620,13 @@ fn section9() {
         "\nIntermediate overflow: three lights of 2e38, kd = 0.25: Σ I·N·L = 4.8e38 overflows before kd scales it; f32 red = {:e}, f64 red = {:e} (fits f32).",
         c.r, c64.r
     );
-    let dark = Material::new(Rgb::BLACK, Rgb::new(0.0, 0.5, 0.5), Rgb::BLACK, 10.0).unwrap();
+    let dark = Material::builder()
+        .ambient(Rgb::BLACK)
+        .diffuse(Rgb::new(0.0, 0.5, 0.5))
+        .specular(Rgb::BLACK)
+        .shininess(10.0)
+        .build()
+        .unwrap();
     let near = [Light::point(Vec3::new(0.0, 0.0, 1e-30), Rgb::WHITE).with_attenuation(0.0, 0.0, 1.0).unwrap()];
     let c = Lighting::new(Rgb::BLACK, &near, Viewer::OPENGL_DEFAULT).shade(&dark, Vec3::ZERO, Vec3::Z);
     println!(
@@ -626,7 +662,17 @@ fn section9() {
         lambert(Vec3::new(sub, 0.0, 1.0), Vec3::Z),
         blinn_phong(Vec3::Z, Vec3::new(0.0, 0.8660254, 0.5), Vec3::new(0.0, 0.8660254, 0.5), sub),
         Lighting::new(Rgb::BLACK, &[Light::directional(l, Rgb::splat(1e-40))], Viewer::OPENGL_DEFAULT)
-            .shade(&Material::new(Rgb::BLACK, Rgb::WHITE, Rgb::BLACK, 1.0).unwrap(), Vec3::ZERO, Vec3::Z)
+            .shade(
+                &Material::builder()
+                    .ambient(Rgb::BLACK)
+                    .diffuse(Rgb::WHITE)
+                    .specular(Rgb::BLACK)
+                    .shininess(1.0)
+                    .build()
+                    .unwrap(),
+                Vec3::ZERO,
+                Vec3::Z
+            )
             .r,
         1e-40f32 as f64 * 0.8
     );

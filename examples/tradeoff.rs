@@ -482,7 +482,13 @@ fn shading_chart(opts: &Opts) -> std::io::Result<()> {
     eprintln!("shading chart: sphere, flat / Gouraud / Phong shading / chooser...");
     let lights = [phong::Light::directional(glam::Vec3::new(1.0, 1.0, 2.0), Rgb::WHITE)];
     let scene = Lighting::new(Rgb::splat(0.1), &lights, VIEWER);
-    let m = phong::Material::new(Rgb::splat(0.2), Rgb::new(0.7, 0.2, 0.2), Rgb::splat(0.5), 50.0).unwrap();
+    let m = phong::Material::builder()
+        .ambient(Rgb::splat(0.2))
+        .diffuse(Rgb::new(0.7, 0.2, 0.2))
+        .specular(Rgb::splat(0.5))
+        .shininess(50.0)
+        .build()
+        .unwrap();
     let tol = 0.5 / 255.0;
     let grid = 8;
     let bary: Vec<glam::Vec3> = (0..=grid)

@@ -5,7 +5,7 @@ use core::fmt;
 
 /// A parameter a validated constructor refused.
 ///
-/// Returned by [`Material::new`](super::Material::new),
+/// Returned by [`MaterialBuilder::build`](super::MaterialBuilder::build),
 /// [`Material::with_emission`](super::Material::with_emission),
 /// [`Light::with_attenuation`](super::Light::with_attenuation) and
 /// [`Light::with_spot`](super::Light::with_spot). It names the field (down to the colour
@@ -14,7 +14,7 @@ use core::fmt;
 ///
 /// ```
 /// use phong::{Material, Rgb};
-/// let err = Material::new(Rgb::BLACK, Rgb::new(0.5, -0.25, 0.5), Rgb::BLACK, 10.0)
+/// let err = Material::builder().ambient(Rgb::BLACK).diffuse(Rgb::new(0.5, -0.25, 0.5)).specular(Rgb::BLACK).shininess(10.0).build()
 ///     .unwrap_err();
 /// assert_eq!(err.field(), "diffuse.g");
 /// assert_eq!(err.value(), -0.25);

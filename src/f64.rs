@@ -22,7 +22,7 @@
 //! use phong::{f64 as reference, Light, Lighting, Material, Rgb, Viewer};
 //! use glam::Vec3;
 //! let lights = [Light::directional(Vec3::new(1.0, 2.0, 3.0), Rgb::WHITE)];
-//! let m = Material::new(Rgb::splat(0.1), Rgb::splat(0.6), Rgb::splat(0.4), 64.0)?;
+//! let m = Material::builder().ambient(Rgb::splat(0.1)).diffuse(Rgb::splat(0.6)).specular(Rgb::splat(0.4)).shininess(64.0).build()?;
 //! let n = Vec3::new(0.2, 0.3, 0.9).normalize();
 //! let c = Lighting::new(Rgb::splat(0.2), &lights, Viewer::OPENGL_DEFAULT).shade(&m, Vec3::ZERO, n);
 //!

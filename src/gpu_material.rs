@@ -27,7 +27,7 @@ use crate::{Lobe, Material, Rgb};
 ///
 /// ```
 /// use phong::{GpuMaterial, Lobe, Material, Rgb};
-/// let m = Material::new(Rgb::splat(0.1), Rgb::new(0.8, 0.2, 0.2), Rgb::splat(0.5), 32.0)?
+/// let m = Material::builder().ambient(Rgb::splat(0.1)).diffuse(Rgb::new(0.8, 0.2, 0.2)).specular(Rgb::splat(0.5)).shininess(32.0).build()?
 ///     .with_lobe(Lobe::Phong);
 /// let gpu = GpuMaterial::from(m);
 /// assert_eq!(core::mem::size_of::<GpuMaterial>(), 64);
@@ -112,7 +112,12 @@ mod tests {
 
     #[test]
     fn copies_every_field() {
-        let m = Material::new(Rgb::new(0.5, 0.25, 0.125), Rgb::splat(0.75), Rgb::new(1.0, 0.0, 0.5), 7.0)
+        let m = Material::builder()
+            .ambient(Rgb::new(0.5, 0.25, 0.125))
+            .diffuse(Rgb::splat(0.75))
+            .specular(Rgb::new(1.0, 0.0, 0.5))
+            .shininess(7.0)
+            .build()
             .unwrap()
             .with_emission(Rgb::new(0.0, 2.0, 0.0))
             .unwrap()

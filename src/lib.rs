@@ -6,7 +6,7 @@
 //!
 //! let lights = [Light::directional(Vec3::new(1.0, 1.0, 1.0), Rgb::WHITE)];
 //! let scene = Lighting::new(Rgb::splat(0.1), &lights, Viewer::Infinite(Vec3::Z));
-//! let plastic = Material::new(Rgb::splat(0.2), Rgb::new(0.8, 0.1, 0.1), Rgb::splat(0.5), 50.0)?;
+//! let plastic = Material::builder().ambient(Rgb::splat(0.2)).diffuse(Rgb::new(0.8, 0.1, 0.1)).specular(Rgb::splat(0.5)).shininess(50.0).build()?;
 //!
 //! let c = scene.shade(&plastic, Vec3::ZERO, Vec3::Z); // linear, HDR
 //! // By hand: N·L = 1/√3 ≈ 0.57735, N·H = (1 + 1/√3)/‖L + V‖ ≈ 0.88807, 0.88807^50 ≈ 0.00264.

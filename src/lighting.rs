@@ -135,7 +135,7 @@ impl<'a> Lighting<'a> {
     /// use glam::Vec3;
     /// let lights = [Light::directional(Vec3::new(0.0, 0.6, 0.8), Rgb::WHITE)];
     /// let scene = Lighting::new(Rgb::splat(0.5), &lights, Viewer::Infinite(Vec3::Z));
-    /// let m = Material::new(Rgb::splat(0.5), Rgb::splat(0.5), Rgb::BLACK, 1.0)?;
+    /// let m = Material::builder().ambient(Rgb::splat(0.5)).diffuse(Rgb::splat(0.5)).specular(Rgb::BLACK).shininess(1.0).build()?;
     /// // 0.5·0.5 + 0.5·0.8 = 0.65
     /// let c = scene.shade(&m, Vec3::ZERO, Vec3::Z);
     /// assert!((c.g - 0.65).abs() < 1e-6);
@@ -155,7 +155,7 @@ impl<'a> Lighting<'a> {
     /// use glam::Vec3;
     /// let lights = [Light::directional(Vec3::Z, Rgb::WHITE)];
     /// let scene = Lighting::new(Rgb::splat(0.2), &lights, Viewer::OPENGL_DEFAULT);
-    /// let m = Material::new(Rgb::splat(0.2), Rgb::splat(0.8), Rgb::splat(0.5), 10.0)?;
+    /// let m = Material::builder().ambient(Rgb::splat(0.2)).diffuse(Rgb::splat(0.8)).specular(Rgb::splat(0.5)).shininess(10.0).build()?;
     /// let p = scene.shade_parts(&m, Vec3::ZERO, Vec3::Z);
     /// assert!((p.ambient.r - 0.04).abs() < 1e-7);
     /// assert_eq!(p.diffuse, Rgb::splat(0.8));
@@ -244,7 +244,13 @@ mod tests {
             Light::directional(Vec3::new(0.0, -0.8, 0.6), Rgb::new(0.0, 0.0, 1.0)),
         ];
         let s = Lighting::new(Rgb::splat(0.1), &lights, Viewer::OPENGL_DEFAULT);
-        let m = Material::new(Rgb::splat(1.0), Rgb::new(0.5, 0.5, 0.5), Rgb::BLACK, 0.0).unwrap();
+        let m = Material::builder()
+            .ambient(Rgb::splat(1.0))
+            .diffuse(Rgb::new(0.5, 0.5, 0.5))
+            .specular(Rgb::BLACK)
+            .shininess(0.0)
+            .build()
+            .unwrap();
         let c = s.shade(&m, Vec3::ZERO, Vec3::Z);
         // r: 0.1 + 0.5·1, g: 0.1 + 0.5·0.8, b: 0.1 + 0.5·0.6
         assert!(close(c, Rgb::new(0.6, 0.5, 0.4), 1e-6), "{c:?}");
@@ -253,7 +259,13 @@ mod tests {
     #[test]
     fn highlight_has_the_light_colour_and_moves_with_the_viewer() {
         let lights = [Light::directional(Vec3::new(0.0, 0.6, 0.8), Rgb::new(1.0, 0.5, 0.25))];
-        let m = Material::new(Rgb::BLACK, Rgb::BLACK, Rgb::splat(1.0), 50.0).unwrap();
+        let m = Material::builder()
+            .ambient(Rgb::BLACK)
+            .diffuse(Rgb::BLACK)
+            .specular(Rgb::splat(1.0))
+            .shininess(50.0)
+            .build()
+            .unwrap();
         let mirror = Lighting::new(Rgb::BLACK, &lights, Viewer::Infinite(Vec3::new(0.0, -0.6, 0.8)));
         assert!(close(mirror.shade(&m, Vec3::ZERO, Vec3::Z), Rgb::new(1.0, 0.5, 0.25), 1e-6));
         let above = Lighting::new(Rgb::BLACK, &lights, Viewer::Infinite(Vec3::Z));
@@ -267,7 +279,12 @@ mod tests {
     fn parts_sum_to_shade_and_emission_is_unlit() {
         let lights = [Light::point(Vec3::new(1.0, 2.0, 3.0), Rgb::WHITE)];
         let s = Lighting::new(Rgb::splat(0.2), &lights, Viewer::Local(Vec3::new(0.0, 0.0, 5.0)));
-        let m = Material::new(Rgb::splat(0.3), Rgb::splat(0.6), Rgb::splat(0.4), 16.0)
+        let m = Material::builder()
+            .ambient(Rgb::splat(0.3))
+            .diffuse(Rgb::splat(0.6))
+            .specular(Rgb::splat(0.4))
+            .shininess(16.0)
+            .build()
             .unwrap()
             .with_emission(Rgb::new(0.0, 0.0, 0.5))
             .unwrap();
@@ -282,7 +299,13 @@ mod tests {
     fn no_highlight_where_the_viewer_direction_is_undefined() {
         let lights = [Light::directional(Vec3::Z, Rgb::WHITE)];
         let s = Lighting::new(Rgb::BLACK, &lights, Viewer::Local(Vec3::ZERO));
-        let m = Material::new(Rgb::BLACK, Rgb::BLACK, Rgb::WHITE, 0.0).unwrap();
+        let m = Material::builder()
+            .ambient(Rgb::BLACK)
+            .diffuse(Rgb::BLACK)
+            .specular(Rgb::WHITE)
+            .shininess(0.0)
+            .build()
+            .unwrap();
         assert_eq!(s.shade(&m, Vec3::ZERO, Vec3::Z), Rgb::BLACK);
     }
 }

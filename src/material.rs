@@ -251,30 +251,6 @@ impl Material {
         lobe: Lobe::BlinnPhong,
     };
 
-    /// A material from `ka`, `kd`, `ks` and `n`, with no emission and the Blinn-Phong lobe.
-    ///
-    /// Every channel and the shininess must be finite and ≥ 0; otherwise the error names
-    /// the first offending field (`"ambient.r"`, ..., `"specular.b"`, `"shininess"`) and
-    /// its value. Reflectances above 1 are accepted (they amplify light; the energy
-    /// check is the caller's).
-    ///
-    /// ```
-    /// use phong::{Material, Rgb};
-    /// assert!(Material::new(Rgb::splat(0.1), Rgb::splat(0.7), Rgb::splat(0.2), 32.0).is_ok());
-    /// let e = Material::new(Rgb::BLACK, Rgb::BLACK, Rgb::BLACK, f32::NAN).unwrap_err();
-    /// assert_eq!(e.field(), "shininess");
-    /// ```
-    pub fn new(ambient: Rgb, diffuse: Rgb, specular: Rgb, shininess: Real) -> Result<Material, MaterialError> {
-        Ok(Material {
-            ambient: valid_rgb(["ambient.r", "ambient.g", "ambient.b"], ambient)?,
-            diffuse: valid_rgb(["diffuse.r", "diffuse.g", "diffuse.b"], diffuse)?,
-            specular: valid_rgb(["specular.r", "specular.g", "specular.b"], specular)?,
-            emission: Rgb::BLACK,
-            shininess: finite_non_negative("shininess", shininess)?,
-            lobe: Lobe::BlinnPhong,
-        })
-    }
-
     /// The same material with another specular lobe.
     ///
     /// ```
@@ -379,7 +355,7 @@ mod tests {
             (ok, ok, ok, -3.0, "shininess", -3.0),
         ];
         for (ka, kd, ks, n, field, value) in cases {
-            let e = Material::new(ka, kd, ks, n).unwrap_err();
+            let e = Material::builder().ambient(ka).diffuse(kd).specular(ks).shininess(n).build().unwrap_err();
             assert_eq!((e.field(), e.value()), (field, value));
         }
     }
@@ -421,7 +397,12 @@ mod tests {
 
     #[test]
     fn builders_keep_the_rest() {
-        let m = Material::new(Rgb::splat(0.1), Rgb::splat(0.6), Rgb::splat(0.3), 20.0)
+        let m = Material::builder()
+            .ambient(Rgb::splat(0.1))
+            .diffuse(Rgb::splat(0.6))
+            .specular(Rgb::splat(0.3))
+            .shininess(20.0)
+            .build()
             .unwrap()
             .with_lobe(Lobe::Phong)
             .with_emission(Rgb::splat(0.25))

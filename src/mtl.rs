@@ -100,7 +100,7 @@ impl Material {
     ///
     /// Every value (`Ka`, `Kd`, `Ks`, `Ns`) must be finite and ≥ 0, whatever the model,
     /// or the error names it as in MTL (`"Kd.g"`, `"Ns"`); values above 1 are accepted,
-    /// as in [`Material::new`]. Other `illum` values give [`MtlError::UnsupportedIllum`].
+    /// as in [`Material::builder`]. Other `illum` values give [`MtlError::UnsupportedIllum`].
     ///
     /// ```
     /// use phong::{Lobe, Material, Mtl, MtlError, Rgb};

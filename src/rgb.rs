@@ -77,7 +77,7 @@ impl Rgb {
     ///
     /// Any values are stored as given (no clamping): negative or NaN channels are the
     /// caller's business; the validated constructors
-    /// ([`Material::new`](super::Material::new)) reject them where they make no sense.
+    /// ([`Material::builder`](super::Material::builder)) reject them where they make no sense.
     ///
     /// ```
     /// let c = phong::Rgb::new(0.25, 0.5, 1.0);

@@ -61,9 +61,16 @@ impl From<Material> for MaterialForm {
 
 impl TryFrom<MaterialForm> for Material {
     type Error = ParameterError;
-    /// [`Material::new`], then [`Material::with_emission`] and [`Material::with_lobe`].
+    /// [`Material::builder`], then [`Material::with_emission`] and [`Material::with_lobe`].
     fn try_from(f: MaterialForm) -> Result<Material, ParameterError> {
-        Ok(Material::new(f.ambient, f.diffuse, f.specular, f.shininess)?.with_emission(f.emission)?.with_lobe(f.lobe))
+        Ok(Material::builder()
+            .ambient(f.ambient)
+            .diffuse(f.diffuse)
+            .specular(f.specular)
+            .shininess(f.shininess)
+            .build()?
+            .with_emission(f.emission)?
+            .with_lobe(f.lobe))
     }
 }
 

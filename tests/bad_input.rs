@@ -249,7 +249,7 @@ proptest! {
         }
     }
 
-    /// `Material::new` and `with_emission`: accepted exactly when every channel and the
+    /// `Material::builder` and `with_emission`: accepted exactly when every channel and the
     /// shininess are finite and ≥ 0; the error names the first bad one, in argument order.
     #[test]
     fn material_validation(ka in rgb(), kd in rgb(), ks in rgb(), ke in rgb(), n in bits()) {
@@ -259,7 +259,7 @@ proptest! {
             ("specular.r", ks.r), ("specular.g", ks.g), ("specular.b", ks.b),
             ("shininess", n),
         ];
-        match (Material::new(ka, kd, ks, n), fields.into_iter().find(|(_, x)| !ok_param(*x))) {
+        match (Material::builder().ambient(ka).diffuse(kd).specular(ks).shininess(n).build(), fields.into_iter().find(|(_, x)| !ok_param(*x))) {
             (Err(e), Some((field, value))) => check_error(e, field, value)?,
             (Ok(m), None) => {
                 prop_assert_eq!((m.ambient(), m.diffuse(), m.specular(), m.shininess()), (ka, kd, ks, n));
@@ -329,7 +329,14 @@ fn any_material() -> impl Strategy<Value = Material> {
         let ok = |c: Rgb| if c.is_finite() { c.abs() } else { Rgb::splat(0.5) };
         let n = if n.is_finite() { n.abs() } else { 8.0 };
         let lobe = if phong_lobe { Lobe::Phong } else { Lobe::BlinnPhong };
-        Material::new(ok(ka), ok(kd), ok(ks), n).unwrap().with_lobe(lobe)
+        Material::builder()
+            .ambient(ok(ka))
+            .diffuse(ok(kd))
+            .specular(ok(ks))
+            .shininess(n)
+            .build()
+            .unwrap()
+            .with_lobe(lobe)
     })
 }
 
@@ -420,7 +427,13 @@ proptest! {
 /// Regressions found by the properties above (see docs/stability.md, "Findings").
 #[test]
 fn overflow_regressions_give_no_nan() {
-    let m = Material::new(Rgb::splat(0.2), Rgb::new(0.0, 0.8, 0.8), Rgb::new(0.0, 0.0, 0.5), 10.0).unwrap();
+    let m = Material::builder()
+        .ambient(Rgb::splat(0.2))
+        .diffuse(Rgb::new(0.0, 0.8, 0.8))
+        .specular(Rgb::new(0.0, 0.0, 0.5))
+        .shininess(10.0)
+        .build()
+        .unwrap();
     // 1. A point light 2.4e38 away: the distance overflows to ∞ and Horner's attenuation
     //    made 0·∞ = NaN; now the limit 1/kc.
     let far = [Light::point(Vec3::new(0.0, 0.0, 1.2e38), Rgb::WHITE)];
@@ -748,12 +761,12 @@ proptest! {
     }
 
     /// `Material::from_mtl` and `GpuMaterial::from` over any bits: no panic; an accepted
-    /// MTL gives a material whose fields pass `Material::new`'s rules.
+    /// MTL gives a material whose fields pass `Material::builder`'s rules.
     #[test]
     fn mtl_and_gpu_over_any_bits(illum in any::<u32>(), ka in rgb(), kd in rgb(), ks in rgb(), ns in bits(), m in any_material()) {
         let mtl = phong::Mtl { illum, ka, kd, ks, ns };
         if let Ok(mat) = Material::from_mtl(&mtl) {
-            let again = Material::new(mat.ambient(), mat.diffuse(), mat.specular(), mat.shininess());
+            let again = Material::builder().ambient(mat.ambient()).diffuse(mat.diffuse()).specular(mat.specular()).shininess(mat.shininess()).build();
             prop_assert!(again.is_ok(), "from_mtl accepted {mtl:?} as {mat:?}");
         }
         let g = phong::GpuMaterial::from(m);

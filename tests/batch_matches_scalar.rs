@@ -46,7 +46,14 @@ struct Case {
 fn case(rng: &mut Rng, n_lights: usize, lobe: Lobe, local: bool, shininess: f32, len: usize) -> Case {
     let lights = (0..n_lights).map(|_| light(rng)).collect();
     let viewer = if local { Viewer::Local(Vec3::new(0.0, 0.0, 5.0)) } else { Viewer::Infinite(rng.vec()) };
-    let material = Material::new(Rgb::splat(0.1), Rgb::splat(0.6), Rgb::splat(0.5), shininess).unwrap().with_lobe(lobe);
+    let material = Material::builder()
+        .ambient(Rgb::splat(0.1))
+        .diffuse(Rgb::splat(0.6))
+        .specular(Rgb::splat(0.5))
+        .shininess(shininess)
+        .build()
+        .unwrap()
+        .with_lobe(lobe);
     let mut normals = [vec![], vec![], vec![]];
     let mut positions = [vec![], vec![], vec![]];
     for _ in 0..len {
@@ -179,7 +186,13 @@ fn uniform_scenes_every_kernel_lobe_and_light_count() {
 fn uniform_scenes_odd_normals_inside_blocks() {
     let lights = [Light::directional(Vec3::new(0.0, 0.6, 0.8), Rgb::WHITE)];
     let scene = Lighting::new(Rgb::splat(0.5), &lights, Viewer::Infinite(Vec3::new(0.0, -0.6, 0.8)));
-    let m = Material::new(Rgb::splat(0.5), Rgb::splat(0.5), Rgb::splat(0.5), 50.0).unwrap();
+    let m = Material::builder()
+        .ambient(Rgb::splat(0.5))
+        .diffuse(Rgb::splat(0.5))
+        .specular(Rgb::splat(0.5))
+        .shininess(50.0)
+        .build()
+        .unwrap();
     let len = 96;
     let mut x = vec![0.1_f32; len];
     let y = vec![0.0_f32; len];
@@ -251,7 +264,13 @@ fn many_lights_beyond_the_prepared_sixteen() {
 fn edge_samples_zero_nan_and_mirror() {
     let lights = [Light::directional(Vec3::new(0.0, 0.6, 0.8), Rgb::WHITE)];
     let scene = Lighting::new(Rgb::splat(0.5), &lights, Viewer::Infinite(Vec3::new(0.0, -0.6, 0.8)));
-    let m = Material::new(Rgb::splat(0.5), Rgb::splat(0.5), Rgb::splat(0.5), 50.0).unwrap();
+    let m = Material::builder()
+        .ambient(Rgb::splat(0.5))
+        .diffuse(Rgb::splat(0.5))
+        .specular(Rgb::splat(0.5))
+        .shininess(50.0)
+        .build()
+        .unwrap();
     // Zero normal: unlit (ambient 0.25); NaN normal: NaN; N = +z: mirror, lobe 1:
     // 0.25 + 0.5·0.8 + 0.5·1 = 1.15; N = −2z: facing away (0.25).
     let x = [0.0, f32::NAN, 0.0, 0.0];

@@ -178,7 +178,13 @@ fn zero_subnormal_and_huge_vectors_are_total() {
 
 #[test]
 fn huge_light_colours_overflow_only_when_the_true_result_does() {
-    let m = Material::new(Rgb::BLACK, Rgb::splat(1.0), Rgb::splat(1.0), 10.0).unwrap();
+    let m = Material::builder()
+        .ambient(Rgb::BLACK)
+        .diffuse(Rgb::splat(1.0))
+        .specular(Rgb::splat(1.0))
+        .shininess(10.0)
+        .build()
+        .unwrap();
     let n = Vec3::Z;
     for exp in [0, 10, 20, 30, 36, 37, 38] {
         for count in [1usize, 2, 4] {

@@ -213,7 +213,12 @@ fn scene() -> impl Strategy<Value = Scene> {
     let emission = prop_oneof![Just(Rgb::BLACK), rgb(0.5)];
     let material =
         (rgb(1.0), rgb(1.0), rgb(1.0), shininess(), any::<bool>(), emission).prop_map(|(ka, kd, ks, s, blinn, ke)| {
-            Material::new(ka, kd, ks, s)
+            Material::builder()
+                .ambient(ka)
+                .diffuse(kd)
+                .specular(ks)
+                .shininess(s)
+                .build()
                 .unwrap()
                 .with_lobe(if blinn { Lobe::BlinnPhong } else { Lobe::Phong })
                 .with_emission(ke)

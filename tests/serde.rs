@@ -34,7 +34,7 @@ proptest! {
     #[test]
     fn material_round_trips(ka in rgb(), kd in rgb(), ks in rgb(), ke in rgb(), n in 0.0f32..1000.0, phong in any::<bool>()) {
         let lobe = if phong { Lobe::Phong } else { Lobe::BlinnPhong };
-        let m = Material::new(ka, kd, ks, n).unwrap().with_emission(ke).unwrap().with_lobe(lobe);
+        let m = Material::builder().ambient(ka).diffuse(kd).specular(ks).shininess(n).build().unwrap().with_emission(ke).unwrap().with_lobe(lobe);
         prop_assert_eq!(round_trip(&m), m);
     }
 
@@ -50,13 +50,13 @@ proptest! {
 
 #[test]
 fn f64_twin_round_trips() {
-    let m = phong::f64::Material::new(
-        phong::f64::Rgb::splat(0.1),
-        phong::f64::Rgb::new(0.7, 0.2, 0.1),
-        phong::f64::Rgb::splat(0.3),
-        0.1 + 0.2, // not a short decimal: the JSON must carry all 17 digits
-    )
-    .unwrap();
+    let m = phong::f64::Material::builder()
+        .ambient(phong::f64::Rgb::splat(0.1))
+        .diffuse(phong::f64::Rgb::new(0.7, 0.2, 0.1))
+        .specular(phong::f64::Rgb::splat(0.3))
+        .shininess(0.1 + 0.2) // not a short decimal: the JSON must carry all 17 digits
+        .build()
+        .unwrap();
     assert_eq!(round_trip(&m), m);
     let l = phong::f64::Light::directional(glam::DVec3::new(1.0, 2.0, 3.0), phong::f64::Rgb::WHITE);
     assert_eq!(round_trip(&l), l);
@@ -78,7 +78,13 @@ fn the_json_is_readable() {
             "specular": {"r": 0.5, "g": 0.5, "b": 0.5}, "shininess": 32}"#,
     )
     .unwrap();
-    let expected = Material::new(Rgb::splat(0.1), Rgb::new(0.8, 0.2, 0.2), Rgb::splat(0.5), 32.0).unwrap();
+    let expected = Material::builder()
+        .ambient(Rgb::splat(0.1))
+        .diffuse(Rgb::new(0.8, 0.2, 0.2))
+        .specular(Rgb::splat(0.5))
+        .shininess(32.0)
+        .build()
+        .unwrap();
     assert_eq!(m, expected);
     // A hand-written direction is normalised as the constructor would: (3, 0, 4) → (0.6, 0, 0.8).
     let l: Light = serde_json::from_str(

@@ -46,7 +46,13 @@ fn seed_regression_gouraud_erases_a_highlight_inside_the_face() {
     // (N·H)^200 ≈ 0.9659^200 ≈ 9.6e-4: Gouraud's specular is that everywhere, ~0.
     let lights = [Light::directional(Vec3::Z, Rgb::WHITE)];
     let s = Lighting::new(Rgb::BLACK, &lights, Viewer::Infinite(Vec3::Z));
-    let specular_only = Material::new(Rgb::BLACK, Rgb::BLACK, Rgb::WHITE, 200.0).unwrap();
+    let specular_only = Material::builder()
+        .ambient(Rgb::BLACK)
+        .diffuse(Rgb::BLACK)
+        .specular(Rgb::WHITE)
+        .shininess(200.0)
+        .build()
+        .unwrap();
     let t = tilted_face(15f32.to_radians(), 2.0);
     let centre = Vec3::splat(1.0 / 3.0);
     let gouraud = Gouraud::new(&s, &specular_only, &t).at(centre).r;
@@ -55,8 +61,14 @@ fn seed_regression_gouraud_erases_a_highlight_inside_the_face() {
     assert!(phong > 0.999, "Phong shading's specular at the highlight should be near its peak 1, got {phong}");
     assert_eq!(Scheme::cheapest(&s, &specular_only, &t, TOL), Scheme::Phong);
     // Also with a diffuse part and the Phong lobe (n/4 for the same highlight).
-    let plastic =
-        Material::new(Rgb::splat(0.1), Rgb::splat(0.6), Rgb::splat(0.4), 50.0).unwrap().with_lobe(Lobe::Phong);
+    let plastic = Material::builder()
+        .ambient(Rgb::splat(0.1))
+        .diffuse(Rgb::splat(0.6))
+        .specular(Rgb::splat(0.4))
+        .shininess(50.0)
+        .build()
+        .unwrap()
+        .with_lobe(Lobe::Phong);
     assert_eq!(Scheme::cheapest(&s, &plastic, &t, TOL), Scheme::Phong);
 }
 
@@ -66,7 +78,13 @@ fn small_nearly_flat_triangle_far_from_the_highlight_is_cheap() {
     // 36.9° away, where (N·H)^50 = 0.8^50 ≈ 1.4e-5. Everything is almost constant.
     let lights = [Light::directional(Vec3::Z, Rgb::WHITE)];
     let s = Lighting::new(Rgb::splat(0.1), &lights, Viewer::Infinite(Vec3::Z));
-    let m = Material::new(Rgb::splat(0.2), Rgb::splat(0.7), Rgb::splat(0.5), 50.0).unwrap();
+    let m = Material::builder()
+        .ambient(Rgb::splat(0.2))
+        .diffuse(Rgb::splat(0.7))
+        .specular(Rgb::splat(0.5))
+        .shininess(50.0)
+        .build()
+        .unwrap();
     let base = Vec3::new(0.6, 0.0, 0.8);
     let (t1, t2) = base.any_orthonormal_pair();
     let d = 1e-4;
@@ -84,7 +102,13 @@ fn small_nearly_flat_triangle_far_from_the_highlight_is_cheap() {
 fn easy_and_degenerate_cases() {
     let lights = [Light::directional(Vec3::Z, Rgb::WHITE)];
     let s = Lighting::new(Rgb::splat(0.1), &lights, Viewer::Infinite(Vec3::Z));
-    let m = Material::new(Rgb::splat(0.2), Rgb::splat(0.7), Rgb::splat(0.5), 50.0).unwrap();
+    let m = Material::builder()
+        .ambient(Rgb::splat(0.2))
+        .diffuse(Rgb::splat(0.7))
+        .specular(Rgb::splat(0.5))
+        .shininess(50.0)
+        .build()
+        .unwrap();
     let t = tilted_face(0.3, 1.0);
     // Facing away from the light: ambient only everywhere, flat is exact.
     let back = Triangle::new(t.positions, t.normals.map(|n| -n));
@@ -157,7 +181,12 @@ fn scene() -> impl Strategy<Value = (Light, Viewer, Material)> {
             let l = (mirror + jitter * jitter_size).normalize();
             let light = if point { Light::point(l * distance, Rgb::WHITE) } else { Light::directional(l, Rgb::WHITE) };
             let viewer = if local { Viewer::Local(to_viewer * distance) } else { Viewer::Infinite(to_viewer) };
-            let m = Material::new(Rgb::splat(0.1), Rgb::new(kd, kd * 0.5, 1.0 - kd), Rgb::splat(ks), 10f32.powf(n_exp))
+            let m = Material::builder()
+                .ambient(Rgb::splat(0.1))
+                .diffuse(Rgb::new(kd, kd * 0.5, 1.0 - kd))
+                .specular(Rgb::splat(ks))
+                .shininess(10f32.powf(n_exp))
+                .build()
                 .unwrap()
                 .with_lobe(if blinn { Lobe::BlinnPhong } else { Lobe::Phong });
             (light, viewer, m)

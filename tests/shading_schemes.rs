@@ -26,7 +26,12 @@ fn bary() -> impl Strategy<Value = Vec3> {
 
 fn material() -> impl Strategy<Value = Material> {
     (0.0f32..1.0, 0.0f32..1.0, 0.0f32..1.0, 0.0f32..1000.0, any::<bool>()).prop_map(|(ka, kd, ks, n, blinn)| {
-        Material::new(Rgb::splat(ka), Rgb::new(kd, 0.5 * kd, 1.0 - kd), Rgb::splat(ks), n)
+        Material::builder()
+            .ambient(Rgb::splat(ka))
+            .diffuse(Rgb::new(kd, 0.5 * kd, 1.0 - kd))
+            .specular(Rgb::splat(ks))
+            .shininess(n)
+            .build()
             .unwrap()
             .with_lobe(if blinn { Lobe::BlinnPhong } else { Lobe::Phong })
     })
@@ -160,7 +165,13 @@ proptest! {
 fn prepared_reports_its_scheme_and_matches_the_direct_forms() {
     let lights = [Light::point(Vec3::new(1.0, 2.0, 3.0), Rgb::WHITE)];
     let s = Lighting::new(Rgb::splat(0.1), &lights, Viewer::Local(Vec3::new(0.0, 0.0, 5.0)));
-    let m = Material::new(Rgb::splat(0.2), Rgb::splat(0.6), Rgb::splat(0.4), 30.0).unwrap();
+    let m = Material::builder()
+        .ambient(Rgb::splat(0.2))
+        .diffuse(Rgb::splat(0.6))
+        .specular(Rgb::splat(0.4))
+        .shininess(30.0)
+        .build()
+        .unwrap();
     let t =
         Triangle::new([Vec3::ZERO, Vec3::X, Vec3::Y], [Vec3::Z, Vec3::new(0.6, 0.0, 0.8), Vec3::new(0.0, 0.6, 0.8)]);
     let w = Vec3::new(0.2, 0.3, 0.5);

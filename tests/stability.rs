@@ -16,7 +16,7 @@ fn tilt(deg: f64) -> Vec3 {
 }
 
 fn shiny(n: f32) -> Material {
-    Material::new(Rgb::BLACK, Rgb::BLACK, Rgb::WHITE, n).unwrap()
+    Material::builder().ambient(Rgb::BLACK).diffuse(Rgb::BLACK).specular(Rgb::WHITE).shininess(n).build().unwrap()
 }
 
 /// §1: Gouraud's mid-edge error is the closed form `1 − cos^n(α/2)` (light = viewer = H
@@ -53,7 +53,13 @@ fn s2_flat_error_is_first_order_in_the_spread() {
     let beta = 45.0f64;
     let lights = [Light::directional(tilt(beta), Rgb::WHITE)];
     let scene = Lighting::new(Rgb::BLACK, &lights, Viewer::OPENGL_DEFAULT);
-    let m = Material::new(Rgb::BLACK, Rgb::WHITE, Rgb::BLACK, 1.0).unwrap();
+    let m = Material::builder()
+        .ambient(Rgb::BLACK)
+        .diffuse(Rgb::WHITE)
+        .specular(Rgb::BLACK)
+        .shininess(1.0)
+        .build()
+        .unwrap();
     let theta = 1.0f64;
     // Vertex normals: one tilted toward the light by θ, one away, one sideways.
     let t = Triangle::new([Vec3::X, Vec3::NEG_X, Vec3::Y], [tilt(theta), tilt(-theta), Vec3::Z]);
@@ -181,12 +187,24 @@ fn s8_poly_fast_at_its_worst_input() {
 #[test]
 fn s9_overflow_and_subnormals() {
     let l = Vec3::new(0.6, 0.0, 0.8);
-    let m = Material::new(Rgb::BLACK, Rgb::splat(0.5), Rgb::splat(0.5), 10.0).unwrap();
+    let m = Material::builder()
+        .ambient(Rgb::BLACK)
+        .diffuse(Rgb::splat(0.5))
+        .specular(Rgb::splat(0.5))
+        .shininess(10.0)
+        .build()
+        .unwrap();
     let max = [Light::directional(l, Rgb::splat(f32::MAX))];
     let c = Lighting::new(Rgb::BLACK, &max, Viewer::Infinite(Vec3::new(-0.6, 0.0, 0.8))).shade(&m, Vec3::ZERO, Vec3::Z);
     assert!(c.is_finite() && (c.r as f64 / (0.9 * f32::MAX as f64) - 1.0).abs() < 1e-6, "{c:?}");
     let three = [Light::directional(l, Rgb::splat(2e38)); 3];
-    let kd = Material::new(Rgb::BLACK, Rgb::splat(0.25), Rgb::BLACK, 1.0).unwrap();
+    let kd = Material::builder()
+        .ambient(Rgb::BLACK)
+        .diffuse(Rgb::splat(0.25))
+        .specular(Rgb::BLACK)
+        .shininess(1.0)
+        .build()
+        .unwrap();
     let c = Lighting::new(Rgb::BLACK, &three, Viewer::OPENGL_DEFAULT).shade(&kd, Vec3::ZERO, Vec3::Z);
     assert_eq!(c.r, f32::INFINITY, "if this is finite now, update docs/stability.md §9");
     let s = f32::from_bits(1); // the smallest subnormal

@@ -96,7 +96,13 @@ struct Case {
 /// normalised once per light), point lights + local viewer (per-sample L and V), a spot,
 /// both lobes.
 fn cases() -> Vec<Case> {
-    let m = Material::new(Rgb::splat(0.1), Rgb::new(0.7, 0.5, 0.3), Rgb::splat(0.4), 37.0).unwrap();
+    let m = Material::builder()
+        .ambient(Rgb::splat(0.1))
+        .diffuse(Rgb::new(0.7, 0.5, 0.3))
+        .specular(Rgb::splat(0.4))
+        .shininess(37.0)
+        .build()
+        .unwrap();
     vec![
         Case {
             lights: vec![Light::directional(Vec3::new(0.3, 0.4, 1.0), Rgb::WHITE)],
@@ -228,7 +234,13 @@ fn results_are_the_same_bits_on_every_thread() {
 fn shading_schemes_and_the_chooser_are_deterministic_across_threads() {
     let lights = [Light::directional(Vec3::new(0.2, 0.3, 1.0), Rgb::WHITE)];
     let scene = Lighting::new(Rgb::splat(0.1), &lights, Viewer::OPENGL_DEFAULT);
-    let m = Material::new(Rgb::splat(0.2), Rgb::splat(0.6), Rgb::splat(0.5), 60.0).unwrap();
+    let m = Material::builder()
+        .ambient(Rgb::splat(0.2))
+        .diffuse(Rgb::splat(0.6))
+        .specular(Rgb::splat(0.5))
+        .shininess(60.0)
+        .build()
+        .unwrap();
     let t = Triangle::new(
         [Vec3::ZERO, Vec3::X, Vec3::Y],
         [Vec3::new(0.3, 0.0, 1.0).normalize(), Vec3::new(-0.2, 0.2, 1.0).normalize(), Vec3::Z],

@@ -49,7 +49,13 @@ pub(crate) const AMBIENT: Rgb = Rgb::splat(0.1);
 
 /// The material, with exponent `n`.
 pub(crate) fn material(n: f32) -> Material {
-    Material::new(Rgb::splat(0.2), Rgb::new(0.8, 0.1, 0.1), Rgb::splat(0.5), n).unwrap()
+    Material::builder()
+        .ambient(Rgb::splat(0.2))
+        .diffuse(Rgb::new(0.8, 0.1, 0.1))
+        .specular(Rgb::splat(0.5))
+        .shininess(n)
+        .build()
+        .unwrap()
 }
 
 /// What a user would write without this crate: a scalar Rust loop with `f32::powf`.

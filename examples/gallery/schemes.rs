@@ -61,7 +61,12 @@ fn flat_gouraud_phong(calls: &mut u64) -> Figure {
     let to_light = 2.0 * n.dot(v) * n - v;
     let lights = [Light::directional(to_light, Rgb::WHITE)];
     let lighting = Lighting::new(Rgb::splat(0.08), &lights, Viewer::Local(eye));
-    let material = Material::new(Rgb::new(0.1, 0.35, 0.2), Rgb::new(0.1, 0.45, 0.25), Rgb::splat(0.8), 120.0)
+    let material = Material::builder()
+        .ambient(Rgb::new(0.1, 0.35, 0.2))
+        .diffuse(Rgb::new(0.1, 0.45, 0.25))
+        .specular(Rgb::splat(0.8))
+        .shininess(120.0)
+        .build()
         .expect("valid material")
         .with_lobe(Lobe::BlinnPhong);
     let names = [
@@ -102,7 +107,12 @@ fn chooser(calls: &mut u64) -> (Figure, String) {
         Light::directional(Vec3::new(1.0, -0.3, 0.2), Rgb::new(0.25, 0.2, 0.5)),
     ];
     let lighting = Lighting::new(Rgb::splat(0.06), &lights, Viewer::Local(camera().eye));
-    let material = Material::new(Rgb::new(0.6, 0.3, 0.15), Rgb::new(0.6, 0.3, 0.15), Rgb::splat(0.6), 60.0)
+    let material = Material::builder()
+        .ambient(Rgb::new(0.6, 0.3, 0.15))
+        .diffuse(Rgb::new(0.6, 0.3, 0.15))
+        .specular(Rgb::splat(0.6))
+        .shininess(60.0)
+        .build()
         .expect("valid material")
         .with_lobe(Lobe::BlinnPhong);
     let tolerance = 2.0 / 255.0; // linear RGB, per channel

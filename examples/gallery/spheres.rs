@@ -48,7 +48,14 @@ pub fn smooth_sphere() -> Mesh {
 }
 
 fn material(ka: Rgb, kd: Rgb, ks: f32, n: f32, lobe: Lobe) -> Material {
-    Material::new(ka, kd, Rgb::splat(ks), n).expect("valid material").with_lobe(lobe)
+    Material::builder()
+        .ambient(ka)
+        .diffuse(kd)
+        .specular(Rgb::splat(ks))
+        .shininess(n)
+        .build()
+        .expect("valid material")
+        .with_lobe(lobe)
 }
 
 /// Terracotta, the seed's kind of matte object.

@@ -54,11 +54,17 @@ fn light(u: &mut Unstructured<'_>) -> Result<Light> {
     Ok(l.with_spot(v3(u)?, f(u)?, f(u)?).unwrap_or(l))
 }
 
-/// A material through `Material::new` from raw bits, or a valid fallback when refused.
+/// A material through `Material::builder` from raw bits, or a valid fallback when refused.
 fn material(u: &mut Unstructured<'_>) -> Result<Material> {
     let (ka, kd, ks, n) = (rgb(u)?, rgb(u)?, rgb(u)?, f(u)?);
     let lobe = if u.arbitrary::<bool>()? { Lobe::Phong } else { Lobe::BlinnPhong };
-    let m = Material::new(ka, kd, ks, n).unwrap_or(Material::OPENGL_DEFAULT);
+    let m = Material::builder()
+        .ambient(ka)
+        .diffuse(kd)
+        .specular(ks)
+        .shininess(n)
+        .build()
+        .unwrap_or(Material::OPENGL_DEFAULT);
     Ok(m.with_emission(rgb(u)?).unwrap_or(m).with_lobe(lobe))
 }
 
@@ -116,7 +122,7 @@ fn constructors(u: &mut Unstructured<'_>) -> Result<()> {
     let (ka, kd, ks, n) = (rgb(u)?, rgb(u)?, rgb(u)?, f(u)?);
     let ok = |x: f32| x.is_finite() && x >= 0.0;
     let all = [ka.r, ka.g, ka.b, kd.r, kd.g, kd.b, ks.r, ks.g, ks.b, n];
-    match Material::new(ka, kd, ks, n) {
+    match Material::builder().ambient(ka).diffuse(kd).specular(ks).shininess(n).build() {
         Ok(_) => assert!(all.iter().all(|x| ok(*x))),
         Err(e) => {
             let bad = all.iter().position(|x| !ok(*x)).expect("refused a valid material");
@@ -191,7 +197,12 @@ fn schemes(u: &mut Unstructured<'_>) -> Result<()> {
     let tol = f(u)?;
     let chosen = Scheme::cheapest(&scene, &m, &t, tol);
     if tol.is_nan() || tol < 0.0 {
-        assert_eq!(chosen, Scheme::Phong, "tolerance {tol}: {:?} {lights:?} {ia:?} {view:?} {m:?} {t:?}", Scheme::error_bounds(&scene, &m, &t));
+        assert_eq!(
+            chosen,
+            Scheme::Phong,
+            "tolerance {tol}: {:?} {lights:?} {ia:?} {view:?} {m:?} {t:?}",
+            Scheme::error_bounds(&scene, &m, &t)
+        );
     }
     let _ = Scheme::error_bounds(&scene, &m, &t);
     Ok(())

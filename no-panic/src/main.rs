@@ -93,7 +93,7 @@ fn attenuation_factor(a: &Attenuation, d: f32) -> f32 {
 
 #[no_panic]
 fn material(ka: Rgb, kd: Rgb, ks: Rgb, n: f32, ke: Rgb) -> Result<Material, MaterialError> {
-    Material::new(ka, kd, ks, n)?.with_emission(ke)
+    Material::builder().ambient(ka).diffuse(kd).specular(ks).shininess(n).build()?.with_emission(ke)
 }
 
 #[no_panic]

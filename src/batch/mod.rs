@@ -166,7 +166,7 @@ impl core::error::Error for BatchError {}
 /// use glam::Vec3;
 /// let lights = [Light::directional(Vec3::new(0.0, 0.6, 0.8), Rgb::WHITE)];
 /// let scene = Lighting::new(Rgb::BLACK, &lights, Viewer::Infinite(Vec3::Z));
-/// let m = Material::new(Rgb::BLACK, Rgb::splat(0.5), Rgb::splat(0.5), 2.0)?;
+/// let m = Material::builder().ambient(Rgb::BLACK).diffuse(Rgb::splat(0.5)).specular(Rgb::splat(0.5)).shininess(2.0).build()?;
 /// // Two normals, the second unnormalised (length 2) and facing away.
 /// let (x, y, z) = ([0.0, 0.0], [0.0, 0.0], [1.0, -2.0]);
 /// let (mut r, mut g, mut b) = ([0.0; 2], [0.0; 2], [0.0; 2]);
@@ -239,7 +239,7 @@ pub fn shade_on<K: PowerKernel>(
 /// use glam::Vec3;
 /// let lights = [Light::directional(Vec3::Z, Rgb::WHITE)];
 /// let scene = Lighting::new(Rgb::BLACK, &lights, Viewer::Infinite(Vec3::Z));
-/// let m = Material::new(Rgb::BLACK, Rgb::BLACK, Rgb::WHITE, 50.0)?;
+/// let m = Material::builder().ambient(Rgb::BLACK).diffuse(Rgb::BLACK).specular(Rgb::WHITE).shininess(50.0).build()?;
 /// let (x, y, z) = ([0.0], [0.0], [1.0]);
 /// let (mut r, mut g, mut b) = ([0.0], [0.0], [0.0]);
 /// let k = shade_at(&scene, &m, Precision::Srgb8, Soa3 { x: &x, y: &y, z: &z }, None,
@@ -270,7 +270,7 @@ pub fn shade_at(
 /// use phong::power::{Kernel, PolyFast};
 /// use phong::{Lighting, Material, Rgb, Viewer};
 /// let scene = Lighting::new(Rgb::splat(0.5), &[], Viewer::OPENGL_DEFAULT);
-/// let m = Material::new(Rgb::splat(0.5), Rgb::BLACK, Rgb::BLACK, 8.0)?;
+/// let m = Material::builder().ambient(Rgb::splat(0.5)).diffuse(Rgb::BLACK).specular(Rgb::BLACK).shininess(8.0).build()?;
 /// let (mut r, mut g, mut b) = ([0.0; 3], [0.0; 3], [0.0; 3]);
 /// let z = [1.0; 3];
 /// shade_kernel(&scene, &m, &Kernel::PolyFast(PolyFast::new(8.0)), Soa3 { x: &z, y: &z, z: &z }, None,

@@ -50,7 +50,7 @@ impl Lighting<'_> {
     /// use glam::Vec3;
     /// let lights = [Light::directional(Vec3::new(0.0, 0.6, 0.8), Rgb::WHITE)];
     /// let scene = Lighting::new(Rgb::BLACK, &lights, Viewer::Infinite(Vec3::Z));
-    /// let m = Material::new(Rgb::BLACK, Rgb::BLACK, Rgb::WHITE, 50.0)?;
+    /// let m = Material::builder().ambient(Rgb::BLACK).diffuse(Rgb::BLACK).specular(Rgb::WHITE).shininess(50.0).build()?;
     /// let k = Precision::Srgb8.kernel(m.shininess());
     /// let c = scene.shade_with(&k, &m, Vec3::ZERO, Vec3::Z);
     /// // By hand: N·H = 3/√10, (N·H)^50 = 0.9^25 ≈ 0.0717898.
@@ -71,7 +71,7 @@ impl Lighting<'_> {
     /// use glam::Vec3;
     /// let lights = [Light::directional(Vec3::Z, Rgb::WHITE)];
     /// let scene = Lighting::new(Rgb::splat(0.2), &lights, Viewer::OPENGL_DEFAULT);
-    /// let m = Material::new(Rgb::splat(0.2), Rgb::splat(0.8), Rgb::splat(0.5), 10.0)?;
+    /// let m = Material::builder().ambient(Rgb::splat(0.2)).diffuse(Rgb::splat(0.8)).specular(Rgb::splat(0.5)).shininess(10.0).build()?;
     /// let p = scene.shade_parts_with(&Exact::new(10.0), &m, Vec3::ZERO, Vec3::Z);
     /// assert_eq!(p.specular, Rgb::splat(0.5)); // H = N: 1^10 = 1
     /// # Ok::<(), phong::MaterialError>(())

@@ -364,7 +364,7 @@ impl Scheme {
     /// use glam::Vec3;
     /// let l = [Light::directional(Vec3::Z, Rgb::WHITE)];
     /// let s = Lighting::new(Rgb::splat(0.1), &l, Viewer::OPENGL_DEFAULT);
-    /// let shiny = Material::new(Rgb::splat(0.2), Rgb::splat(0.6), Rgb::splat(0.5), 100.0)?;
+    /// let shiny = Material::builder().ambient(Rgb::splat(0.2)).diffuse(Rgb::splat(0.6)).specular(Rgb::splat(0.5)).shininess(100.0).build()?;
     /// let tol = 0.5 / 255.0;
     /// // Normals 20° off +z around a big face: the highlight (N = H = +z) is inside, no
     /// // vertex sees it.
@@ -416,7 +416,7 @@ impl Scheme {
     /// use glam::Vec3;
     /// let l = [Light::directional(Vec3::Z, Rgb::WHITE)];
     /// let s = Lighting::new(Rgb::BLACK, &l, Viewer::OPENGL_DEFAULT);
-    /// let m = Material::new(Rgb::BLACK, Rgb::WHITE, Rgb::BLACK, 1.0)?;
+    /// let m = Material::builder().ambient(Rgb::BLACK).diffuse(Rgb::WHITE).specular(Rgb::BLACK).shininess(1.0).build()?;
     /// // All normals +z: N·L = 1 everywhere, both cheap schemes exact.
     /// let t = Triangle::new([Vec3::ZERO, Vec3::X, Vec3::Y], [Vec3::Z; 3]);
     /// let b = Scheme::error_bounds(&s, &m, &t);

@@ -22,7 +22,7 @@ use glam::Vec3;
 /// use glam::Vec3;
 /// let lights = [Light::directional(Vec3::Z, Rgb::WHITE)];
 /// let scene = Lighting::new(Rgb::BLACK, &lights, Viewer::OPENGL_DEFAULT);
-/// let matte = Material::new(Rgb::BLACK, Rgb::splat(0.5), Rgb::BLACK, 1.0)?;
+/// let matte = Material::builder().ambient(Rgb::BLACK).diffuse(Rgb::splat(0.5)).specular(Rgb::BLACK).shininess(1.0).build()?;
 /// // Vertex normals tilted, but the face normal is +z: N·L = 1, so 0.5 everywhere.
 /// let tilted = [Vec3::new(0.6, 0.0, 0.8), Vec3::new(-0.6, 0.0, 0.8), Vec3::new(0.0, 0.6, 0.8)];
 /// let t = Triangle::new([Vec3::ZERO, Vec3::X, Vec3::Y], tilted);
@@ -46,7 +46,7 @@ impl Flat {
     /// use glam::Vec3;
     /// let lights = [Light::directional(Vec3::new(0.0, 0.6, 0.8), Rgb::WHITE)];
     /// let scene = Lighting::new(Rgb::splat(0.5), &lights, Viewer::OPENGL_DEFAULT);
-    /// let m = Material::new(Rgb::splat(0.2), Rgb::splat(0.5), Rgb::BLACK, 1.0)?;
+    /// let m = Material::builder().ambient(Rgb::splat(0.2)).diffuse(Rgb::splat(0.5)).specular(Rgb::BLACK).shininess(1.0).build()?;
     /// let t = Triangle::new([Vec3::ZERO, Vec3::X, Vec3::Y], [Vec3::Z; 3]);
     /// // 0.5·0.2 + 0.5·0.8 = 0.5
     /// assert!((Flat::new(&scene, &m, &t).color().r - 0.5).abs() < 1e-6);
@@ -70,7 +70,7 @@ impl Flat {
     /// use glam::Vec3;
     /// let lights = [Light::directional(Vec3::Z, Rgb::WHITE)];
     /// let scene = Lighting::new(Rgb::BLACK, &lights, Viewer::OPENGL_DEFAULT);
-    /// let m = Material::new(Rgb::BLACK, Rgb::WHITE, Rgb::BLACK, 1.0)?;
+    /// let m = Material::builder().ambient(Rgb::BLACK).diffuse(Rgb::WHITE).specular(Rgb::BLACK).shininess(1.0).build()?;
     /// let t = Triangle::new([Vec3::ZERO, Vec3::X, Vec3::Y], [Vec3::Z, Vec3::Z, Vec3::new(0.6, 0.0, 0.8)]);
     /// // Last vertex: N·L = 0.8 over the whole face; first vertex: 1.
     /// assert!((Flat::provoking(&scene, &m, &t, 2).at(Vec3::X).r - 0.8).abs() < 1e-6);
@@ -130,7 +130,13 @@ mod tests {
         // at the corner (0, 0, 0) it would be 1/√(1 + 2/9) ≈ 0.9045.
         let lights = [Light::point(Vec3::new(1.0 / 3.0, 1.0 / 3.0, 1.0), Rgb::WHITE)];
         let s = Lighting::new(Rgb::BLACK, &lights, Viewer::OPENGL_DEFAULT);
-        let m = Material::new(Rgb::BLACK, Rgb::WHITE, Rgb::BLACK, 1.0).unwrap();
+        let m = Material::builder()
+            .ambient(Rgb::BLACK)
+            .diffuse(Rgb::WHITE)
+            .specular(Rgb::BLACK)
+            .shininess(1.0)
+            .build()
+            .unwrap();
         let t = Triangle::new([Vec3::ZERO, Vec3::X, Vec3::Y], [Vec3::Z; 3]);
         let c = Flat::new(&s, &m, &t).color();
         assert!((c.r - 1.0).abs() < 1e-6, "{c:?}");

@@ -20,7 +20,7 @@ use glam::Vec3;
 /// use glam::Vec3;
 /// let lights = [Light::directional(Vec3::Z, Rgb::WHITE)];
 /// let scene = Lighting::new(Rgb::BLACK, &lights, Viewer::OPENGL_DEFAULT);
-/// let m = Material::new(Rgb::BLACK, Rgb::WHITE, Rgb::BLACK, 1.0)?;
+/// let m = Material::builder().ambient(Rgb::BLACK).diffuse(Rgb::WHITE).specular(Rgb::BLACK).shininess(1.0).build()?;
 /// // N·L = 1, 0.8, 0.6 at the corners.
 /// let n = [Vec3::Z, Vec3::new(0.6, 0.0, 0.8), Vec3::new(0.0, 0.8, 0.6)];
 /// let g = Gouraud::new(&scene, &m, &Triangle::new([Vec3::ZERO, Vec3::X, Vec3::Y], n));
@@ -65,7 +65,7 @@ impl Gouraud {
     /// use glam::Vec3;
     /// let l = [Light::directional(Vec3::Z, Rgb::WHITE)];
     /// let s = Lighting::new(Rgb::BLACK, &l, Viewer::OPENGL_DEFAULT);
-    /// let m = Material::new(Rgb::BLACK, Rgb::WHITE, Rgb::BLACK, 1.0)?;
+    /// let m = Material::builder().ambient(Rgb::BLACK).diffuse(Rgb::WHITE).specular(Rgb::BLACK).shininess(1.0).build()?;
     /// let t = Triangle::new([Vec3::ZERO, Vec3::X, Vec3::Y], [Vec3::Z, Vec3::NEG_Z, Vec3::Z]);
     /// // The second vertex faces away: black.
     /// assert_eq!(Gouraud::new(&s, &m, &t).colors()[1], Rgb::BLACK);
@@ -88,7 +88,7 @@ impl Gouraud {
     /// use glam::Vec3;
     /// let l = [Light::directional(Vec3::Z, Rgb::WHITE)];
     /// let s = Lighting::new(Rgb::BLACK, &l, Viewer::OPENGL_DEFAULT);
-    /// let m = Material::new(Rgb::BLACK, Rgb::WHITE, Rgb::BLACK, 1.0)?;
+    /// let m = Material::builder().ambient(Rgb::BLACK).diffuse(Rgb::WHITE).specular(Rgb::BLACK).shininess(1.0).build()?;
     /// let t = Triangle::new([Vec3::ZERO, Vec3::X, Vec3::Y], [Vec3::Z, Vec3::NEG_Z, Vec3::Z]);
     /// // Halfway between a lit (1) and an unlit (0) vertex: 0.5.
     /// assert_eq!(Gouraud::new(&s, &m, &t).at(Vec3::new(0.5, 0.5, 0.0)), Rgb::splat(0.5));
@@ -111,7 +111,13 @@ mod tests {
     fn vertex_colours_are_reproduced_exactly() {
         let l = [Light::directional(Vec3::new(1.0, 2.0, 3.0), Rgb::new(1.0, 0.5, 0.25))];
         let s = Lighting::new(Rgb::splat(0.1), &l, Viewer::OPENGL_DEFAULT);
-        let m = Material::new(Rgb::splat(0.3), Rgb::splat(0.6), Rgb::splat(0.4), 20.0).unwrap();
+        let m = Material::builder()
+            .ambient(Rgb::splat(0.3))
+            .diffuse(Rgb::splat(0.6))
+            .specular(Rgb::splat(0.4))
+            .shininess(20.0)
+            .build()
+            .unwrap();
         let n = [Vec3::Z, Vec3::new(0.6, 0.0, 0.8), Vec3::new(0.0, 0.8, 0.6)];
         let t = Triangle::new([Vec3::ZERO, Vec3::X, Vec3::Y], n);
         let g = Gouraud::new(&s, &m, &t);

@@ -36,7 +36,7 @@
 //! use glam::Vec3;
 //! let lights = [Light::directional(Vec3::new(0.0, 0.0, 1.0), Rgb::WHITE)];
 //! let scene = Lighting::new(Rgb::splat(0.1), &lights, Viewer::OPENGL_DEFAULT);
-//! let m = Material::new(Rgb::splat(0.2), Rgb::splat(0.7), Rgb::splat(0.3), 40.0)?;
+//! let m = Material::builder().ambient(Rgb::splat(0.2)).diffuse(Rgb::splat(0.7)).specular(Rgb::splat(0.3)).shininess(40.0).build()?;
 //! let t = Triangle::new([Vec3::ZERO, Vec3::X, Vec3::Y], [Vec3::Z, Vec3::Z, Vec3::Z]);
 //!
 //! let scheme = Scheme::cheapest(&scene, &m, &t, 0.5 / 255.0);

@@ -33,7 +33,7 @@ use glam::Vec3;
 /// // The seed's failure of Gouraud: a highlight inside the face that misses every vertex.
 /// let lights = [Light::directional(Vec3::Z, Rgb::WHITE)];
 /// let scene = Lighting::new(Rgb::BLACK, &lights, Viewer::OPENGL_DEFAULT);
-/// let shiny = Material::new(Rgb::BLACK, Rgb::BLACK, Rgb::WHITE, 100.0)?;
+/// let shiny = Material::builder().ambient(Rgb::BLACK).diffuse(Rgb::BLACK).specular(Rgb::WHITE).shininess(100.0).build()?;
 /// let (a, b) = (0.6_f32, 0.8_f32); // vertex normals 36.9° off +z, symmetric
 /// let n = [Vec3::new(a, 0.0, b), Vec3::new(-a / 2.0, a * 0.866_025_4, b), Vec3::new(-a / 2.0, -a * 0.866_025_4, b)];
 /// let t = Triangle::new([Vec3::X, Vec3::new(-0.5, 0.866, 0.0), Vec3::new(-0.5, -0.866, 0.0)], n);
@@ -62,7 +62,7 @@ impl<'a> PhongShading<'a> {
     /// use glam::Vec3;
     /// let l = [Light::directional(Vec3::Z, Rgb::WHITE)];
     /// let s = Lighting::new(Rgb::BLACK, &l, Viewer::OPENGL_DEFAULT);
-    /// let m = Material::new(Rgb::BLACK, Rgb::WHITE, Rgb::BLACK, 1.0)?;
+    /// let m = Material::builder().ambient(Rgb::BLACK).diffuse(Rgb::WHITE).specular(Rgb::BLACK).shininess(1.0).build()?;
     /// // Vertex normals of length 2 are normalised once: N·L = 1 at the first vertex.
     /// let t = Triangle::new([Vec3::ZERO, Vec3::X, Vec3::Y], [Vec3::Z * 2.0; 3]);
     /// assert!((PhongShading::new(&s, &m, &t).at(Vec3::X).r - 1.0).abs() < 1e-6);
@@ -101,7 +101,7 @@ impl<'a> PhongShading<'a> {
     /// use glam::Vec3;
     /// let l = [Light::directional(Vec3::Z, Rgb::WHITE)];
     /// let s = Lighting::new(Rgb::BLACK, &l, Viewer::OPENGL_DEFAULT);
-    /// let m = Material::new(Rgb::BLACK, Rgb::WHITE, Rgb::BLACK, 1.0)?;
+    /// let m = Material::builder().ambient(Rgb::BLACK).diffuse(Rgb::WHITE).specular(Rgb::BLACK).shininess(1.0).build()?;
     /// let t = Triangle::new([Vec3::ZERO, Vec3::X, Vec3::Y], [Vec3::Z, Vec3::X, Vec3::Z]);
     /// // Halfway between +z and +x: N = (1, 0, 1)/√2, N·L = 1/√2 (Gouraud would say 0.5).
     /// let c = PhongShading::new(&s, &m, &t).at(Vec3::new(0.5, 0.5, 0.0));

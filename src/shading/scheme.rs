@@ -43,7 +43,7 @@ impl Scheme {
     /// use glam::Vec3;
     /// let l = [Light::directional(Vec3::Z, Rgb::WHITE)];
     /// let s = Lighting::new(Rgb::BLACK, &l, Viewer::OPENGL_DEFAULT);
-    /// let m = Material::new(Rgb::BLACK, Rgb::WHITE, Rgb::BLACK, 1.0)?;
+    /// let m = Material::builder().ambient(Rgb::BLACK).diffuse(Rgb::WHITE).specular(Rgb::BLACK).shininess(1.0).build()?;
     /// let t = Triangle::new([Vec3::ZERO, Vec3::X, Vec3::Y], [Vec3::Z, Vec3::X, Vec3::Z]);
     /// let mid = Vec3::new(0.5, 0.5, 0.0); // between N = +z (N·L = 1) and N = +x (0)
     /// assert_eq!(Scheme::Gouraud.prepare(&s, &m, &t).at(mid), Rgb::splat(0.5));
@@ -92,7 +92,7 @@ impl Prepared<'_> {
     /// use glam::Vec3;
     /// let l = [Light::directional(Vec3::Z, Rgb::WHITE)];
     /// let s = Lighting::new(Rgb::BLACK, &l, Viewer::OPENGL_DEFAULT);
-    /// let m = Material::new(Rgb::BLACK, Rgb::WHITE, Rgb::BLACK, 1.0)?;
+    /// let m = Material::builder().ambient(Rgb::BLACK).diffuse(Rgb::WHITE).specular(Rgb::BLACK).shininess(1.0).build()?;
     /// let t = Triangle::new([Vec3::ZERO, Vec3::X, Vec3::Y], [Vec3::Z; 3]);
     /// // Equal normals, directional light, infinite viewer: every scheme gives N·L = 1.
     /// for scheme in [Scheme::Flat, Scheme::Gouraud, Scheme::Phong] {
