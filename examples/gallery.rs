@@ -1,4 +1,4 @@
-//! The gallery: the seed document's figures, rendered with `phong` by a small software
+//! The gallery: the figures of the classic model (docs/model.md), rendered with `phong` by a small software
 //! rasteriser (in `examples/common/`), written as PNG files.
 //!
 //! ```text
@@ -6,7 +6,7 @@
 //! cargo run --release --example gallery -- OUT_DIR
 //! ```
 //!
-//! Figures 1–8 follow the seed document; figure 9 integrates a sphere under a sky with
+//! Figures 1–8 follow the course notes (docs/model.md); figure 9 integrates a sphere under a sky with
 //! the `brdf` module's importance samplers (Monte Carlo against the closed form).
 //!
 //! Every pixel is shaded with the crate's public API in linear RGB and encoded to sRGB

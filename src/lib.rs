@@ -18,7 +18,8 @@
 //! ```
 //!
 //! # The model
-//! The seed document's illumination equation, per point and per colour channel:
+//! The classic illumination equation (Phong 1975, with Blinn's 1977 half-vector lobe as
+//! an option and OpenGL 2.1's emission and light factors), per point and per channel:
 //!
 //! `I = ke + Ia ⊙ ka + Σᵢ fᵢ·Iᵢ ⊙ (kd·max(N·Lᵢ, 0) + ks·lobe(N, Lᵢ, V))`
 //!

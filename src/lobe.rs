@@ -10,7 +10,7 @@ pub enum Lobe {
     Phong,
     /// Blinn (1977): `max(N·H, 0)^n`, with `H` the half vector of `L` and `V`.
     ///
-    /// The form the seed document writes, and what OpenGL's fixed function computes;
+    /// The form written in the course notes this crate follows, and what OpenGL's fixed function computes;
     /// the default.
     #[default]
     BlinnPhong,

@@ -58,7 +58,7 @@ fn material(ka: Rgb, kd: Rgb, ks: f32, n: f32, lobe: Lobe) -> Material {
         .with_lobe(lobe)
 }
 
-/// Terracotta, the seed's kind of matte object.
+/// Terracotta, the classic kind of matte object.
 const CLAY: Rgb = Rgb::new(0.75, 0.28, 0.16);
 
 /// Figure 1: ambient only, `I = Ia·ka`: every point the same colour, a flat disc.

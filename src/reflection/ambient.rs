@@ -9,7 +9,7 @@ use super::super::rgb::Rgb;
 ///
 /// Output: the product per channel, in [0, max(Ia)] for reflectances in [0, 1]. It does
 /// not depend on position, normal or viewer, so a sphere lit only this way is a flat
-/// disc (the seed's first figure). NaN in, NaN out; no clamping.
+/// disc (the gallery's first figure). NaN in, NaN out; no clamping.
 ///
 /// ```
 /// use phong::{reflection::ambient, Rgb};

@@ -1,4 +1,4 @@
-//! Blinn's half-vector lobe, `(N·H)^n` (Blinn 1977): the form the seed document writes.
+//! Blinn's half-vector lobe, `(N·H)^n` (Blinn 1977): the form most course notes write.
 
 use super::super::real::{Real, Vec3};
 use super::lobe::{lobe_power, nan_if_any};
@@ -9,7 +9,7 @@ const TINY: Real = Real::MIN_POSITIVE / Real::EPSILON;
 
 /// The Blinn-Phong specular term `max(N·H, 0)^n`, with `H = normalize(L + V)`.
 ///
-/// This is the formula the seed document writes (it calls it Phong's); strictly it is
+/// This is the formula many course notes write under Phong's name; strictly it is
 /// Blinn's 1977 variant of [`phong`](super::phong). It is also what OpenGL's fixed
 /// function computes. For a highlight of about the same size, its exponent must be about
 /// four times Phong's.

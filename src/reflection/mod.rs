@@ -5,8 +5,8 @@
 //! This module holds the *lighting model*, evaluated at a point: [`ambient`], [`lambert`]
 //! and the two specular lobes, [`phong`] (Phong 1975, `(R·V)^n`) and [`blinn_phong`]
 //! (Blinn 1977, `(N·H)^n`). It is not *Phong shading*, the interpolation scheme that
-//! interpolates normals across a triangle and calls this model per pixel; the seed
-//! document insists the two are different things, and so does the crate: smoothing
+//! interpolates normals across a triangle and calls this model per pixel; the classic
+//! texts insist the two are different things, and so does the crate: smoothing
 //! schemes (flat, Gouraud, [Phong shading](crate::shading::PhongShading)) are kept out of
 //! this module, in [`shading`](crate::shading). The sum over
 //! lights, with attenuation and spot cones, is [`Lighting::shade`](super::Lighting::shade).

@@ -353,7 +353,7 @@ impl Scheme {
     ///   away from the highlight), plus one [`Lighting::shade`] when flat shading is still
     ///   in question; no trigonometry and no per-sample work. It stops at the first light
     ///   that rules out both cheap schemes.
-    /// - It catches the seed's failure of Gouraud: when the mirror/half-vector direction
+    /// - It catches Gouraud's classic failure: when the mirror/half-vector direction
     ///   of a light falls inside the triangle's cone of normals, the bound sees the peak
     ///   of the lobe (`n` times the squared spread) even if no vertex does.
     /// - NaN anywhere, a negative or NaN tolerance: [`Scheme::Phong`] (the safe answer).

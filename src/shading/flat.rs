@@ -8,7 +8,7 @@ use glam::Vec3;
 ///
 /// `C(w) = shade(centroid, face normal)` for every sample `w`, with the centroid
 /// `(p₀ + p₁ + p₂)/3` and the geometric [face normal](Triangle::face_normal) (turned to
-/// agree with the vertex normals). This is the faceted look of the seed's first sphere:
+/// agree with the vertex normals). This is the faceted look of the gallery's flat-shaded sphere:
 /// a curved surface shows its polygons.
 ///
 /// OpenGL's `glShadeModel(GL_FLAT)` is different: it lights every vertex with its own

@@ -8,7 +8,7 @@ use glam::Vec3;
 ///
 /// `Cᵢ = shade(pᵢ, nᵢ)` once per vertex, then `C(w) = w₀·C₀ + w₁·C₁ + w₂·C₂`. Cheap and
 /// smooth, but the model is only ever evaluated at the corners: a highlight that falls
-/// inside the face without reaching a vertex is lost (the seed document's warning; see
+/// inside the face without reaching a vertex is lost (the classic warning against Gouraud; see
 /// [`Scheme::cheapest`](super::Scheme::cheapest) for how to detect it).
 ///
 /// The vertex normals are normalised once here (a zero one is replaced by the face normal).

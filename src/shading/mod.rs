@@ -4,8 +4,8 @@
 //! A *shading scheme* decides where on a triangle the lighting model is evaluated and how
 //! the results are spread over the face; the model itself (ambient, Lambert, and the
 //! specular lobes including Phong's `(R·V)^n`) is the [reflection model](crate::reflection),
-//! summed over lights by [`Lighting::shade`](crate::Lighting::shade). The seed document
-//! insists the two are not the same thing: *Phong shading* ([`PhongShading`]) is an
+//! summed over lights by [`Lighting::shade`](crate::Lighting::shade). Classic texts
+//! insist the two are not the same thing: *Phong shading* ([`PhongShading`]) is an
 //! interpolation scheme that can drive either lobe, and the Phong *reflection model*
 //! ([`reflection::phong`](crate::reflection::phong)) can be used with any scheme.
 //!

@@ -30,7 +30,7 @@ use glam::Vec3;
 /// use phong::shading::{Gouraud, PhongShading, Triangle};
 /// use phong::{Light, Lighting, Material, Rgb, Viewer};
 /// use glam::Vec3;
-/// // The seed's failure of Gouraud: a highlight inside the face that misses every vertex.
+/// // Gouraud's classic failure: a highlight inside the face that misses every vertex.
 /// let lights = [Light::directional(Vec3::Z, Rgb::WHITE)];
 /// let scene = Lighting::new(Rgb::BLACK, &lights, Viewer::OPENGL_DEFAULT);
 /// let shiny = Material::builder().ambient(Rgb::BLACK).diffuse(Rgb::BLACK).specular(Rgb::WHITE).shininess(100.0).build()?;
