@@ -103,44 +103,88 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     }
     println!("quadrature vs closed form at V = N: max |error| = {worst_closed:.1e}");
 
-    // The chart: log n on x (n = 0 is the first CSV row, not drawn), albedo on y.
+    // The chart: one panel per view direction, log n on x (n = 0 is the first CSV row, not
+    // drawn), albedo on y. At V = N, Lambert, modified Phong and exact Blinn-Phong are all
+    // exactly 1 (and Lambert is 1 at every view): coincident curves are drawn widest first
+    // and thinner on top, so each stays visible as a stripe of its own colour.
     let svg = format!("{out}/brdf_albedo.svg");
-    let root = SVGBackend::new(&svg, (820, 560)).into_drawing_area();
+    let root = SVGBackend::new(&svg, (1100, 600)).into_drawing_area();
     root.fill(&WHITE)?;
-    let mut chart = ChartBuilder::on(&root)
-        .caption("Directional albedo of the normalised lobes (per unit reflectance)", ("sans-serif", 20))
-        // At V = N, Lambert, modified Phong and exact Blinn-Phong all lie on 1.
-        .margin(12)
-        .x_label_area_size(40)
-        .y_label_area_size(56)
-        .build_cartesian_2d((0.1f64..1000f64).log_scale(), 0.0f64..1.75f64)?;
-    chart
-        .configure_mesh()
-        .x_desc("shininess n (log scale)")
-        .y_desc("albedo ∫ f_r cos θ dω")
-        .x_label_formatter(&|x| format!("{x}"))
-        .draw()?;
-    let colors = [BLACK, RED, BLUE, GREEN, MAGENTA];
+    let root = root.titled("Directional albedo of the normalised lobes (per unit reflectance)", ("sans-serif", 20))?;
+    let (body, key) = root.split_vertically(515);
+    let colors = [
+        RGBColor(150, 150, 150),
+        RGBColor(214, 39, 40),
+        RGBColor(31, 119, 180),
+        RGBColor(44, 160, 44),
+        RGBColor(148, 103, 189),
+    ];
+    // Widths: Lambert widest, then modified Phong, then exact Blinn-Phong (the three that
+    // coincide at 1), the two approximate normalisations thin and dashed.
+    let widths = [9, 5, 2, 2, 2];
+    let (ticks, light) = (vec![0.1, 1.0, 10.0, 100.0, 1000.0], vec![0.2, 0.5, 2.0, 5.0, 20.0, 50.0, 200.0, 500.0]);
+    for (vi, (area, deg)) in body.split_evenly((1, 2)).iter().zip(views).enumerate() {
+        let mut chart = ChartBuilder::on(area)
+            .caption(
+                if deg == 0.0 {
+                    "view along the normal, V = N".to_owned()
+                } else {
+                    format!("grazing view, θ_V = {deg}°")
+                },
+                ("sans-serif", 16),
+            )
+            .margin(12)
+            .x_label_area_size(44)
+            .y_label_area_size(52)
+            .build_cartesian_2d(
+                (0.1f64..1000f64).log_scale().with_key_points(ticks.clone()).with_light_points(light.clone()),
+                0.0f64..1.2f64,
+            )?;
+        chart
+            .configure_mesh()
+            .x_desc("shininess n")
+            .y_desc("albedo ∫ f_r cos θ dω")
+            .x_label_formatter(&|x| format!("{x}"))
+            .y_label_formatter(&|y| format!("{y:.1}"))
+            .label_style(("sans-serif", 13))
+            .axis_desc_style(("sans-serif", 14))
+            .light_line_style(BLACK.mix(0.06))
+            .bold_line_style(BLACK.mix(0.18))
+            .draw()?;
+        for li in 0..LOBES.len() {
+            let c = colors[li];
+            let pts: Vec<(f64, f64)> = albedo[vi][li].iter().copied().filter(|p| p.0 > 0.0).collect();
+            if li >= 3 {
+                chart.draw_series(DashedLineSeries::new(pts, 8, 4, c.stroke_width(widths[li])))?;
+            } else {
+                chart.draw_series(LineSeries::new(pts, c.stroke_width(widths[li])))?;
+            }
+        }
+        if deg == 0.0 {
+            chart.draw_series(std::iter::once(Text::new(
+                "Lambert, modified Phong and exact Blinn-Phong: all exactly 1",
+                (0.13, 1.13),
+                ("sans-serif", 12).into_font().color(&BLACK.mix(0.75)),
+            )))?;
+        }
+    }
+    // One key for both panels, in a row under them.
+    let font = ("sans-serif", 14).into_font();
+    let mut x = 70;
     for (li, name) in LOBES.iter().enumerate() {
         let c = colors[li];
-        chart
-            .draw_series(LineSeries::new(albedo[0][li].iter().copied().filter(|p| p.0 > 0.0), c.stroke_width(2)))?
-            .label(format!("{name}, V = N"))
-            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2)));
-        chart
-            .draw_series(LineSeries::new(
-                albedo[1][li].iter().copied().filter(|p| p.0 > 0.0),
-                c.mix(0.5).stroke_width(1),
-            ))?
-            .label(format!("{name}, θ_V = 60°"))
-            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c.mix(0.5).stroke_width(1)));
+        let y = 22;
+        if li >= 3 {
+            for k in 0..3 {
+                key.draw(&PathElement::new(vec![(x + 12 * k, y), (x + 12 * k + 8, y)], c.stroke_width(2)))?;
+            }
+        } else {
+            key.draw(&PathElement::new(vec![(x, y), (x + 32, y)], c.stroke_width(widths[li].min(6))))?;
+        }
+        key.draw(&Text::new(name.to_string(), (x + 40, y - 8), font.clone()))?;
+        let (text_w, _) = key.estimate_text_size(name, &TextStyle::from(font.clone()))?;
+        x += 40 + text_w as i32 + 40;
     }
-    chart
-        .configure_series_labels()
-        .position(SeriesLabelPosition::UpperRight)
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK)
-        .draw()?;
     root.present()?;
     println!("wrote {out}/brdf_albedo.csv and {svg}");
     Ok(())

@@ -11,8 +11,8 @@
 //!
 //! Every pixel is shaded with the crate's public API in linear RGB and encoded to sRGB
 //! once, when the PNG is written (`phong::srgb`). It prints one line per file and a
-//! summary. Labels need a TrueType font from the system (see `common/text.rs`); without
-//! one the images are the same, unlabelled.
+//! summary. Labels are drawn in DejaVu Sans, shipped in `examples/fonts/` (see
+//! `common/text.rs`), whatever fonts the machine has.
 
 #![allow(unreachable_pub, reason = "example modules: `pub` marks what a renderer copying them would export")]
 

@@ -4,7 +4,8 @@
 //! `cargo run --release --example tradeoff` writes
 //! - `docs/img/tradeoff-kernels.svg` and `.csv`: worst relative error (log) against
 //!   nanoseconds per sample, one point per kernel and exponent;
-//! - `docs/img/tradeoff-shading.svg` and `.csv`: mean per-pixel error against cost per pixel
+//! - `docs/img/tradeoff-shading.svg` and `.csv`: maximum per-pixel error (what the
+//!   chooser bounds; the CSV also has the mean) against cost per pixel
 //!   for flat, Gouraud and Phong shading and the chooser (`phong::shading`), on a sphere at
 //!   five tessellations;
 //! - `docs/img/batch-default-tile.csv` and `batch-default-stream.csv` (`batch-native-*` when
@@ -12,7 +13,8 @@
 //!   peer and the memory floor, as medians of ratios measured side by side in one run.
 //!
 //! Options: `--quick` (fewer rounds and a sparser accuracy sweep), `--batch-only`,
-//! `--shading-only`, `--no-stream` (skip the 64 M-sample streaming run). Progress goes to stderr.
+//! `--shading-only`, `--no-stream` (skip the 64 M-sample streaming run), `--redraw` (no
+//! measuring: redraw both charts from the committed CSVs). Progress goes to stderr.
 
 #[path = "../benches/common/scenario.rs"]
 mod scenario;
@@ -23,11 +25,13 @@ mod scenario;
 #[path = "common/text.rs"]
 mod text;
 
+#[path = "common/charts.rs"]
+mod charts;
+
 use phong::batch::{Loop, Soa3, SoaRgbMut};
 use phong::power::{Kernel, PowerKernel, Precision, pow_slice};
 use phong::shading::{Scheme, Triangle};
 use phong::{Lighting, Rgb};
-use plotters::prelude::*;
 use scenario::{AMBIENT, Peer, TILE, VIEWER};
 use std::fmt::Write as _;
 use std::hint::black_box;
@@ -208,63 +212,12 @@ fn kernels_chart(opts: &Opts) -> std::io::Result<()> {
 }
 
 fn draw_kernels(points: &[(String, f32, f64, f64)]) -> Result<(), Box<dyn std::error::Error>> {
-    let root = SVGBackend::new("docs/img/tradeoff-kernels.svg", (1000, 700)).into_drawing_area();
-    root.fill(&WHITE)?;
-    let xmax = points.iter().map(|p| p.2).fold(0.0, f64::max) * 1.5;
-    let xmin = points.iter().map(|p| p.2).fold(f64::INFINITY, f64::min) / 1.5;
-    let mut chart = ChartBuilder::on(&root)
-        .caption(format!("Specular power kernels: error vs cost — {}", machine()), ("sans-serif", 16))
-        .margin(15)
-        .x_label_area_size(45)
-        .y_label_area_size(80)
-        .build_cartesian_2d((xmin..xmax).log_scale(), (1e-9f64..1e4f64).log_scale())?;
-    chart
-        .configure_mesh()
-        .x_desc("ns per sample (x^n over a 4096-sample tile of N·H, median of interleaved rounds)")
-        .y_desc("worst relative error vs f64 (floor 2^-14; 0 shown at 1e-9)")
-        .x_label_formatter(&|v| format!("{v:.2}"))
-        .y_label_formatter(&|v| format!("{v:.0e}"))
-        .draw()?;
-    let names: Vec<&str> = {
-        let mut v: Vec<&str> = points.iter().map(|p| p.0.as_str()).collect();
-        v.dedup();
-        let mut seen = Vec::new();
-        for n in v {
-            if !seen.contains(&n) {
-                seen.push(n);
-            }
-        }
-        seen
-    };
-    for (i, name) in names.iter().enumerate() {
-        let color = Palette99::pick(i).to_rgba();
-        let pts: Vec<(f64, f64, f32)> =
-            points.iter().filter(|p| p.0 == *name).map(|p| (p.2, p.3.max(1e-9), p.1)).collect();
-        chart
-            .draw_series(pts.iter().map(|&(x, y, _)| Circle::new((x, y), 5, color.filled())))?
-            .label(*name)
-            .legend(move |(x, y)| Circle::new((x, y), 5, color.filled()));
-        chart.draw_series(
-            pts.iter()
-                .map(|&(x, y, n)| Text::new(format!("{n}"), (x, y), ("sans-serif", 10).into_font().color(&color))),
-        )?;
-    }
-    // The tiers, as horizontal lines.
-    for p in [Precision::Srgb8, Precision::Hdr10, Precision::F16] {
-        let t = f64::from(p.tolerance());
-        chart
-            .draw_series(LineSeries::new([(xmin, t), (xmax, t)], BLACK.mix(0.4).stroke_width(1)))?
-            .label(format!("{p:?} tolerance {t:.1e}"))
-            .legend(move |(x, y)| PathElement::new([(x - 8, y), (x + 8, y)], BLACK.mix(0.4)));
-    }
-    chart
-        .configure_series_labels()
-        .background_style(WHITE.mix(0.9))
-        .border_style(BLACK)
-        .position(SeriesLabelPosition::UpperRight)
-        .draw()?;
-    root.present()?;
-    Ok(())
+    let tolerances: Vec<(String, f64)> = [Precision::Srgb8, Precision::Hdr10, Precision::F16]
+        .iter()
+        .map(|p| (format!("{p:?}"), f64::from(p.tolerance())))
+        .collect();
+    let title = format!("Specular power kernels: error against time — {}", machine());
+    charts::kernels("docs/img/tradeoff-kernels.svg", &title, points, &tolerances)
 }
 
 fn batch_table(opts: &Opts) -> std::io::Result<()> {
@@ -541,7 +494,7 @@ fn shading_chart(opts: &Opts) -> std::io::Result<()> {
             let max = errs.iter().copied().fold(0.0, f64::max);
             writeln!(csv, "{name},{k},{},{pixels},{best:.3},{mean:.4e},{max:.4e}", tris.len()).unwrap();
             println!("{name:>8} k = {k:>3}: {best:7.2} ns/pixel (min of {reps}), mean error {mean:.3e}, max {max:.3e}");
-            points.push((name.to_owned(), k, best, mean));
+            points.push((name.to_owned(), k, best, max));
         }
     }
     std::fs::write("docs/img/tradeoff-shading.csv", &csv)?;
@@ -551,51 +504,16 @@ fn shading_chart(opts: &Opts) -> std::io::Result<()> {
 }
 
 fn draw_shading(points: &[(String, usize, f64, f64)]) -> Result<(), Box<dyn std::error::Error>> {
-    let root = SVGBackend::new("docs/img/tradeoff-shading.svg", (1000, 700)).into_drawing_area();
-    root.fill(&WHITE)?;
-    let xmax = points.iter().map(|p| p.2).fold(0.0, f64::max) * 1.5;
-    let xmin = points.iter().map(|p| p.2).fold(f64::INFINITY, f64::min) / 1.5;
-    let ymax = points.iter().map(|p| p.3).fold(0.0, f64::max) * 3.0;
-    let ymin = points.iter().map(|p| p.3).fold(f64::INFINITY, f64::min).max(1e-9) / 3.0;
-    let mut chart = ChartBuilder::on(&root)
-        .caption(format!("Shading schemes on a sphere: error vs cost — {}", machine()), ("sans-serif", 16))
-        .margin(15)
-        .x_label_area_size(45)
-        .y_label_area_size(80)
-        .build_cartesian_2d((xmin..xmax).log_scale(), (ymin..ymax).log_scale())?;
-    chart
-        .configure_mesh()
-        .x_desc("ns per pixel (prepare + evaluate, min of repeats; label: longitude segments)")
-        .y_desc("mean per-pixel error vs the model at the true normal (linear, max channel)")
-        .x_label_formatter(&|v| format!("{v:.1}"))
-        .y_label_formatter(&|v| format!("{v:.0e}"))
-        .draw()?;
-    for (i, name) in ["flat", "gouraud", "phong", "chooser"].iter().enumerate() {
-        let color = Palette99::pick(i).to_rgba();
-        let pts: Vec<(f64, f64, usize)> =
-            points.iter().filter(|p| p.0 == *name).map(|p| (p.2, p.3.max(1e-9), p.1)).collect();
-        chart
-            .draw_series(LineSeries::new(pts.iter().map(|&(x, y, _)| (x, y)), color.stroke_width(2)))?
-            .label(*name)
-            .legend(move |(x, y)| PathElement::new([(x - 8, y), (x + 8, y)], color.stroke_width(2)));
-        chart.draw_series(pts.iter().map(|&(x, y, _)| Circle::new((x, y), 4, color.filled())))?;
-        chart.draw_series(
-            pts.iter()
-                .map(|&(x, y, k)| Text::new(format!("{k}"), (x, y), ("sans-serif", 10).into_font().color(&color))),
-        )?;
-    }
-    let t = 0.5 / 255.0;
-    chart
-        .draw_series(LineSeries::new([(xmin, t), (xmax, t)], BLACK.mix(0.4)))?
-        .label("chooser tolerance 0.5/255")
-        .legend(move |(x, y)| PathElement::new([(x - 8, y), (x + 8, y)], BLACK.mix(0.4)));
-    chart
-        .configure_series_labels()
-        .background_style(WHITE.mix(0.9))
-        .border_style(BLACK)
-        .position(SeriesLabelPosition::LowerLeft)
-        .draw()?;
-    root.present()?;
+    let title = format!("Shading schemes on a sphere: error against time — {}", machine());
+    charts::shading("docs/img/tradeoff-shading.svg", &title, points, 0.5 / 255.0)
+}
+
+/// `--redraw`: both charts again from the committed CSVs, without measuring.
+fn redraw() -> std::io::Result<()> {
+    let other = |e: Box<dyn std::error::Error>| std::io::Error::other(e.to_string());
+    draw_kernels(&charts::read_kernels("docs/img/tradeoff-kernels.csv")?).map_err(other)?;
+    draw_shading(&charts::read_shading("docs/img/tradeoff-shading.csv")?).map_err(other)?;
+    eprintln!("redrew docs/img/tradeoff-kernels.svg and tradeoff-shading.svg from their CSVs");
     Ok(())
 }
 
@@ -607,6 +525,9 @@ fn main() -> std::io::Result<()> {
         batch_only: args.iter().any(|a| a == "--batch-only"),
         stream: !args.iter().any(|a| a == "--no-stream"),
     };
+    if args.iter().any(|a| a == "--redraw") {
+        return redraw();
+    }
     eprintln!("machine: {} | {}", machine(), rustc());
     if args.iter().any(|a| a == "--shading-only") {
         return shading_chart(&opts);

@@ -5,8 +5,8 @@
 //!   perspective-correct barycentric coordinates, calling you back per pixel;
 //! - [`canvas`]: a linear-RGB framebuffer, box-filter downsampling (antialiasing), and
 //!   sRGB-encoded PNG output through the `png` crate;
-//! - [`text`]: a system font for labels, drawn with `plotters` (optional: without a font
-//!   the images are the same, unlabelled).
+//! - [`text`]: labels drawn with `plotters` in DejaVu Sans, which ships with the examples
+//!   (`examples/fonts/`), so they never depend on the machine's fonts.
 //!
 //! Shading happens in linear RGB, in the callback you pass to [`raster::draw_mesh`], with
 //! `phong`'s public API; encoding to sRGB happens once, when a canvas is written.

@@ -1,46 +1,31 @@
-//! Labels: a TrueType font from the system, registered with `plotters`' `ab_glyph`
-//! backend and drawn onto sRGB bytes. Without a font, labels are skipped and the images
-//! are otherwise the same (set `PHONG_GALLERY_FONT` to a `.ttf` file to choose one).
+//! Labels: DejaVu Sans, shipped with the examples (`examples/fonts/DejaVuSans.ttf`, free
+//! licence in `examples/fonts/LICENSE-DejaVu.txt`) and compiled in, registered with
+//! `plotters`' `ab_glyph` backend and drawn onto sRGB bytes. Labels never depend on the
+//! fonts of the machine that runs the examples.
 
 use plotters::prelude::*;
 use std::sync::OnceLock;
 
-/// Where the common fonts live on Linux, macOS and Windows.
-const CANDIDATES: &[&str] = &[
-    "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf",
-    "/usr/share/fonts/dejavu-sans-fonts/DejaVuSans.ttf",
-    "/usr/share/fonts/TTF/DejaVuSans.ttf",
-    "/usr/share/fonts/truetype/liberation/LiberationSans-Regular.ttf",
-    "/System/Library/Fonts/Supplemental/Arial.ttf",
-    "/Library/Fonts/Arial.ttf",
-    "C:\\Windows\\Fonts\\arial.ttf",
-];
+/// The font, compiled into the example (about 740 KiB).
+static DEJAVU_SANS: &[u8] = include_bytes!("../fonts/DejaVuSans.ttf");
 
-/// The family name the font is registered under.
+/// The family name the font is registered under (SVG files name it as their font-family,
+/// so a viewer without DejaVu Sans still shows the labels in its own sans-serif).
 pub const FAMILY: &str = "sans-serif";
 
-/// Loads and registers a font once; `true` if labels can be drawn.
+/// Registers the shipped font once; `true` when labels can be drawn (always, unless the
+/// font file in the repository is damaged, which the examples then report and stop on).
 pub fn available() -> bool {
     static LOADED: OnceLock<bool> = OnceLock::new();
     *LOADED.get_or_init(|| {
-        let env = std::env::var("PHONG_GALLERY_FONT").ok();
-        for path in env.iter().map(String::as_str).chain(CANDIDATES.iter().copied()) {
-            if let Ok(bytes) = std::fs::read(path) {
-                // plotters keeps fonts for the whole run: leak the bytes once.
-                if plotters::style::register_font(FAMILY, FontStyle::Normal, Box::leak(bytes.into_boxed_slice()))
-                    .is_ok()
-                {
-                    return true;
-                }
-            }
-        }
-        eprintln!("note: no TrueType font found (set PHONG_GALLERY_FONT); images are written without labels");
-        false
+        let registered = plotters::style::register_font(FAMILY, FontStyle::Normal, DEJAVU_SANS).is_ok();
+        assert!(registered, "examples/fonts/DejaVuSans.ttf is not a readable TrueType font");
+        true
     })
 }
 
 /// Draws `label` at pixel `(x, y)` (top-left of the text) onto a `width × height` sRGB
-/// RGB8 buffer, `size` pixels high, in `color`. Does nothing without a font.
+/// RGB8 buffer, `size` pixels high, in `color`.
 pub fn draw(rgb8: &mut [u8], width: u32, height: u32, label: &str, (x, y): (i32, i32), size: u32, color: RGBColor) {
     if !available() {
         return;
@@ -49,4 +34,32 @@ pub fn draw(rgb8: &mut [u8], width: u32, height: u32, label: &str, (x, y): (i32,
     let style = TextStyle::from((FAMILY, size).into_font()).color(&color);
     root.draw_text(label, &style, (x, y)).expect("draw label");
     root.present().expect("present label");
+}
+
+/// The width in pixels of `label` drawn `size` pixels high (0 if it cannot be measured).
+pub fn width(label: &str, size: u32) -> u32 {
+    if !available() {
+        return 0;
+    }
+    (FAMILY, size).into_font().box_size(label).map_or(0, |(w, _)| w)
+}
+
+/// `label` at the largest of `sizes` (tried in order) at which it fits in `max_width`
+/// pixels, shortened with "…" at the smallest size if it fits at none.
+pub fn fit(label: &str, max_width: u32, sizes: &[u32]) -> (String, u32) {
+    for &size in sizes {
+        if width(label, size) <= max_width {
+            return (label.to_owned(), size);
+        }
+    }
+    let size = sizes.last().copied().unwrap_or(12);
+    let mut chars: Vec<char> = label.chars().collect();
+    while !chars.is_empty() {
+        chars.pop();
+        let short: String = chars.iter().collect::<String>() + "…";
+        if width(&short, size) <= max_width {
+            return (short, size);
+        }
+    }
+    (String::new(), size)
 }

@@ -9,9 +9,12 @@ use super::spheres::{PANEL, SUPERSAMPLE, camera};
 use crate::common::canvas::Canvas;
 use crate::common::mesh::{Mesh, icosphere};
 use crate::common::raster::{Target, draw_mesh};
+use crate::common::text;
 use glam::Vec3;
 use phong::shading::{Prepared, Scheme, Triangle};
+use phong::srgb::Srgb8;
 use phong::{Light, Lighting, Lobe, Material, Rgb, Viewer};
+use plotters::style::RGBColor;
 
 /// What this module adds to the gallery.
 pub struct SchemeFigures {
@@ -98,8 +101,8 @@ fn tint(scheme: Scheme) -> Rgb {
 
 /// Figure 7: `Scheme::cheapest` on a 1280-triangle icosphere. Left: each triangle tinted
 /// by the scheme chosen for it (blue flat, green Gouraud, red Phong), shaded by its
-/// brightness; middle: the image the chosen schemes give; right: its difference from
-/// Phong shading everywhere, scaled so that the tolerance is white.
+/// brightness, with a colour key; middle: the image the chosen schemes give; right: its
+/// difference from Phong shading everywhere, in the PNG's 8-bit sRGB codes, with a key.
 fn chooser(calls: &mut u64) -> (Figure, String) {
     let mesh = icosphere(Vec3::ZERO, 1.0, 3);
     let lights = [
@@ -129,38 +132,81 @@ fn chooser(calls: &mut u64) -> (Figure, String) {
     let mut target = Target::new(PANEL * SUPERSAMPLE, PANEL * SUPERSAMPLE, BACKGROUND);
     draw_mesh(&mut target, &cam, &mesh, |f| {
         let c = tinted_prepared[f.triangle].at(f.bary).saturate();
-        let luminance = 0.2126 * c.r + 0.7152 * c.g + 0.0722 * c.b;
-        tint(chosen[f.triangle]) * (0.15 + 0.85 * luminance.sqrt())
+        tint(chosen[f.triangle]) * (0.15 + 0.85 * c.luminance().sqrt())
     });
     *calls += c1 + c2 + c1;
 
-    // Difference per sample, before any averaging: max over channels of |chosen − Phong|.
-    let mut max_diff = 0.0f32;
-    let mut diff = Canvas::new(image.width, image.height, Rgb::BLACK);
-    for (i, (a, b)) in image.pixels.iter().zip(&full.pixels).enumerate() {
-        let d = (*a - *b).abs().max_channel();
-        max_diff = max_diff.max(d);
-        diff.pixels[i] = Rgb::splat((d / tolerance).min(1.0));
-    }
+    // The chooser's bound is in linear light, per sample: check it before any averaging.
+    let max_diff =
+        image.pixels.iter().zip(&full.pixels).map(|(a, b)| (*a - *b).abs().max_channel()).fold(0.0f32, f32::max);
+    // What a reader sees is the PNG: the difference in its 8-bit sRGB codes, per pixel,
+    // the largest over the three channels, drawn as a grey ramp from 0 (black) to the
+    // largest difference found (white), with a key under the panel.
+    let (chosen8, phong8) = (image.downsample(SUPERSAMPLE).to_srgb8(), full.downsample(SUPERSAMPLE).to_srgb8());
+    let codes: Vec<u8> = chosen8
+        .chunks_exact(3)
+        .zip(phong8.chunks_exact(3))
+        .map(|(a, b)| a.iter().zip(b).map(|(x, y)| x.abs_diff(*y)).max().unwrap_or(0))
+        .collect();
+    let max_codes = codes.iter().copied().max().unwrap_or(0);
+    let white = max_codes.max(1);
+    let grey: Vec<u8> = codes.iter().flat_map(|&d| [ramp(d, white); 3]).collect();
+    let diff = Canvas::from_srgb8(PANEL, PANEL, &grey);
     let count = |s: Scheme| chosen.iter().filter(|&&c| c == s).count();
     let (nf, ng, np) = (count(Scheme::Flat), count(Scheme::Gouraud), count(Scheme::Phong));
     let panels = vec![
-        Panel {
-            caption: format!("flat {nf} | Gouraud {ng} | Phong {np}"),
-            image: target.color.downsample(SUPERSAMPLE),
-        },
+        Panel { caption: "the scheme chosen per triangle".into(), image: target.color.downsample(SUPERSAMPLE) },
         Panel { caption: "the chosen schemes' image".into(), image: image.downsample(SUPERSAMPLE) },
-        Panel {
-            caption: format!("|diff| (white = 2/255): max {:.2}/255", max_diff * 255.0),
-            image: diff.downsample(SUPERSAMPLE),
-        },
+        Panel { caption: format!("|chosen − Phong|, 8-bit codes: max {max_codes}"), image: diff },
     ];
     let summary = format!(
         "chooser (tolerance {tolerance:.5} linear): {nf} flat, {ng} Gouraud, {np} Phong of {} triangles; \
-         max |chosen - Phong| = {max_diff:.5}",
+         max |chosen - Phong| = {max_diff:.5} linear, {max_codes} in 8-bit sRGB codes",
         chosen.len()
     );
-    (Figure::from_panels("07-chooser.png", "7  the chooser at work", panels, 3), summary)
+    let mut figure = Figure::from_panels("07-chooser.png", "7  the chooser at work", panels, 3);
+    // Keys along the bottom of the first and third panels.
+    let y = (figure.height - 24) as i32;
+    let mut x = 8;
+    for (scheme, name, n) in
+        [(Scheme::Flat, "flat", nf), (Scheme::Gouraud, "Gouraud", ng), (Scheme::Phong, "Phong", np)]
+    {
+        let c = <[u8; 3]>::from(Srgb8::from_linear(tint(scheme)));
+        fill_rect(&mut figure, (x, y + 2), (14, 14), c);
+        let label = format!("{name} {n}");
+        text::draw(&mut figure.rgb8, figure.width, figure.height, &label, (x + 18, y), 15, RGBColor(235, 235, 235));
+        x += 26 + 9 * label.len() as i32;
+    }
+    // The difference key: one outlined swatch per code value (a ramp when there are many).
+    let x0 = (2 * PANEL + 8) as i32;
+    let steps: Vec<u8> =
+        if white <= 6 { (0..=white).collect() } else { (0..=4).map(|k| (u32::from(white) * k / 4) as u8).collect() };
+    let mut x = x0;
+    for (k, &d) in steps.iter().enumerate() {
+        fill_rect(&mut figure, (x - 1, y + 1), (16, 16), [150; 3]);
+        fill_rect(&mut figure, (x, y + 2), (14, 14), [ramp(d, white); 3]);
+        let label =
+            if k + 1 == steps.len() { format!("{d} code{}", if d == 1 { "" } else { "s" }) } else { d.to_string() };
+        text::draw(&mut figure.rgb8, figure.width, figure.height, &label, (x + 19, y), 15, RGBColor(235, 235, 235));
+        x += 30 + 9 * label.len() as i32;
+    }
+    (figure, summary)
+}
+
+/// The grey code showing a difference of `d` codes on a ramp whose white is `white` codes
+/// (a ramp even in sRGB codes, so equal steps of difference look equally spaced).
+fn ramp(d: u8, white: u8) -> u8 {
+    (u32::from(d.min(white)) * 255 / u32::from(white)) as u8
+}
+
+/// Fills a `w × h` rectangle at `(x, y)` of a figure's sRGB bytes with `color`.
+fn fill_rect(figure: &mut Figure, (x, y): (i32, i32), (w, h): (i32, i32), color: [u8; 3]) {
+    for py in y.max(0)..(y + h).min(figure.height as i32) {
+        for px in x.max(0)..(x + w).min(figure.width as i32) {
+            let i = 3 * (py as usize * figure.width as usize + px as usize);
+            figure.rgb8[i..i + 3].copy_from_slice(&color);
+        }
+    }
 }
 
 pub fn figures(calls: &mut u64) -> SchemeFigures {
