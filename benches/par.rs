@@ -27,7 +27,13 @@ fn bench(c: &mut Criterion) {
             p[k].push(x);
         }
     }
-    let m = Material::new(Rgb::splat(0.2), Rgb::new(0.8, 0.1, 0.1), Rgb::splat(0.5), 50.0).unwrap();
+    let m = Material::builder()
+        .ambient(Rgb::splat(0.2))
+        .diffuse(Rgb::new(0.8, 0.1, 0.1))
+        .specular(Rgb::splat(0.5))
+        .shininess(50.0)
+        .build()
+        .unwrap();
     let sun = [Light::directional(Vec3::ONE, Rgb::WHITE)];
     let point = [Light::point(Vec3::new(1.0, 2.0, 3.0), Rgb::WHITE).with_attenuation(1.0, 0.1, 0.01).unwrap()];
     let scenes = [

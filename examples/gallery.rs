@@ -1,4 +1,4 @@
-//! The gallery: the seed document's figures, rendered with `phong` by a small software
+//! The gallery: the figures of the classic model (docs/model.md), rendered with `phong` by a small software
 //! rasteriser (in `examples/common/`), written as PNG files.
 //!
 //! ```text
@@ -6,14 +6,14 @@
 //! cargo run --release --example gallery -- OUT_DIR
 //! ```
 //!
-//! Figures 1–8 follow the seed document; figure 9 integrates a sphere under a sky with
+//! Figures 1–8 follow the course notes (docs/model.md); figure 9 integrates a sphere under a sky with
 //! the `brdf` module's importance samplers (Monte Carlo against the closed form); figure 10
 //! shows two-sided lighting on a back-lit open surface.
 //!
 //! Every pixel is shaded with the crate's public API in linear RGB and encoded to sRGB
 //! once, when the PNG is written (`phong::srgb`). It prints one line per file and a
-//! summary. Labels need a TrueType font from the system (see `common/text.rs`); without
-//! one the images are the same, unlabelled.
+//! summary. Labels are drawn in DejaVu Sans, shipped in `examples/fonts/` (see
+//! `common/text.rs`), whatever fonts the machine has.
 
 #![allow(unreachable_pub, reason = "example modules: `pub` marks what a renderer copying them would export")]
 

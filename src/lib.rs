@@ -2,12 +2,11 @@
 //! RGB, lights and the sum over lights, as pure `no_std` functions on [`glam`] vectors.
 //!
 //! ```
-//! use phong::{Light, Lighting, Material, Rgb, Viewer, srgb::Srgb8};
-//! use glam::Vec3;
+//! use phong::{Light, Lighting, Material, Rgb, Viewer, glam::Vec3, srgb::Srgb8};
 //!
 //! let lights = [Light::directional(Vec3::new(1.0, 1.0, 1.0), Rgb::WHITE)];
 //! let scene = Lighting::new(Rgb::splat(0.1), &lights, Viewer::Infinite(Vec3::Z));
-//! let plastic = Material::new(Rgb::splat(0.2), Rgb::new(0.8, 0.1, 0.1), Rgb::splat(0.5), 50.0)?;
+//! let plastic = Material::builder().ambient(Rgb::splat(0.2)).diffuse(Rgb::new(0.8, 0.1, 0.1)).specular(Rgb::splat(0.5)).shininess(50.0).build()?;
 //!
 //! let c = scene.shade(&plastic, Vec3::ZERO, Vec3::Z); // linear, HDR
 //! // By hand: N·L = 1/√3 ≈ 0.57735, N·H = (1 + 1/√3)/‖L + V‖ ≈ 0.88807, 0.88807^50 ≈ 0.00264.
@@ -19,7 +18,8 @@
 //! ```
 //!
 //! # The model
-//! The seed document's illumination equation, per point and per colour channel:
+//! The classic illumination equation (Phong 1975, with Blinn's 1977 half-vector lobe as
+//! an option and OpenGL 2.1's emission and light factors), per point and per channel:
 //!
 //! `I = ke + Ia ⊙ ka + Σᵢ fᵢ·Iᵢ ⊙ (kd·max(N·Lᵢ, 0) + ks·lobe(N, Lᵢ, V))`
 //!
@@ -52,7 +52,14 @@
 //!
 //! # Precision
 //! The crate root is f32. [`f64`](mod@f64) is the same API in f64, compiled from the same
-//! sources: the numerical reference to check f32 results against.
+//! sources: the numerical reference to check f32 results against. Import it under another
+//! name, `use phong::f64 as reference;`: a plain `use phong::f64;` shadows the primitive
+//! type's module in that scope, so `f64::consts::PI` or `f64::EPSILON` stop resolving.
+//! `From` widens f32 values into the twin exactly; `to_f32` narrows them back.
+//!
+//! # glam
+//! The API takes glam **0.34** vectors; the crate re-exports that glam as
+//! [`phong::glam`](glam), so `use phong::glam::Vec3;` always names the right version.
 //!
 //! # Features
 //! - `std` (default): maths from `std`.
@@ -106,7 +113,19 @@ pub mod shading;
 pub mod srgb;
 pub mod wgsl;
 
+/// The [`glam`] this crate's API is written in (glam **0.34**), re-exported.
+///
+/// Vectors passed to phong must be this glam's `Vec3`/`DVec3`: a `Vec3` of any other glam
+/// version is a different type (error E0308). Write `use phong::glam::Vec3;` instead of
+/// adding glam to your own `Cargo.toml`, or pin the same version there (`glam = "0.34"`).
+///
+/// ```
+/// use phong::glam::Vec3;
+/// assert_eq!(phong::reflection::lambert(Vec3::Z, Vec3::Z), 1.0);
+/// ```
+pub use glam;
 pub use gpu_light::GpuLight;
+
 pub use gpu_material::GpuMaterial;
 pub use gpu_viewer::GpuViewer;
 pub use single::*;

@@ -193,7 +193,7 @@ impl Material {
     /// Errors: every colour channel and `Ns` must be finite and ≥ 0 (also where the model
     /// does not read it), named as in MTL (`"Kd.g"`, `"Ns"`); `illum` above 10 is
     /// [`MtlError::UnknownIllum`]. Values above 1 are accepted (light sources in Cornell
-    /// box files have `Ka 20 20 20`), as in [`Material::new`].
+    /// box files have `Ka 20 20 20`), as in [`Material::builder`].
     ///
     /// ```
     /// use phong::{Lobe, Material, Mtl, MtlColorSpace, MtlError, MtlFeature, Rgb};

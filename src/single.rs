@@ -34,7 +34,7 @@ pub use crate::mtl_report::{MtlColorSpace, MtlDropped, MtlFeature};
 pub use error::{LightError, MaterialError, ParameterError};
 pub use light::{Attenuation, Incident, Light, Source, Spot};
 pub use lighting::{Lighting, ShadeParts};
-pub use material::Material;
+pub use material::{Material, MaterialBuilder};
 pub use mtl::{Mtl, MtlError, MtlMapping};
 pub use rgb::Rgb;
 pub use viewer::Viewer;

@@ -97,8 +97,20 @@ fn light(rng: &mut Rng) -> Light {
 }
 
 fn material(rng: &mut Rng, shininess: f32) -> Material {
-    let fallback = Material::new(Rgb::splat(0.2), Rgb::splat(0.8), Rgb::splat(0.3), shininess).unwrap();
-    let m = Material::new(rng.rgb(), rng.rgb(), rng.rgb(), shininess).unwrap_or(fallback);
+    let fallback = Material::builder()
+        .ambient(Rgb::splat(0.2))
+        .diffuse(Rgb::splat(0.8))
+        .specular(Rgb::splat(0.3))
+        .shininess(shininess)
+        .build()
+        .unwrap();
+    let m = Material::builder()
+        .ambient(rng.rgb())
+        .diffuse(rng.rgb())
+        .specular(rng.rgb())
+        .shininess(shininess)
+        .build()
+        .unwrap_or(fallback);
     let m = m.with_emission(rng.rgb() * 0.1).unwrap_or(m);
     if rng.below(2) == 0 { m.with_lobe(Lobe::Phong) } else { m }
 }

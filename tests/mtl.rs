@@ -162,7 +162,7 @@ const REAL: [(&str, &str, u32, &str); 22] = [
 ];
 
 /// Every material of every real file maps (lenient mode, linear and sRGB) to a lit
-/// (illum 1 or 2), finite material that `Material::new` accepts, with the drops listed in
+/// (illum 1 or 2), finite material that `Material::builder` accepts, with the drops listed in
 /// [`REAL`]; nothing is left untested.
 #[cfg(feature = "tobj")]
 #[test]
@@ -184,7 +184,12 @@ fn real_mtl_files_map_to_lit_validated_materials() {
                 let got = (m.illum, m.dropped.to_string());
                 assert_eq!(got, (illum, dropped.to_string()), "{file} {} ({space:?}): {t:?}", t.name);
                 let mat = m.material;
-                let again = Material::new(mat.ambient(), mat.diffuse(), mat.specular(), mat.shininess())
+                let again = Material::builder()
+                    .ambient(mat.ambient())
+                    .diffuse(mat.diffuse())
+                    .specular(mat.specular())
+                    .shininess(mat.shininess())
+                    .build()
                     .and_then(|x| x.with_emission(mat.emission()));
                 assert!(again.is_ok(), "{file} {}: not a valid material: {mat:?}", t.name);
                 // Lit: the diffuse (or specular) term responds to a light.

@@ -41,7 +41,12 @@ fn light() -> impl Strategy<Value = Light> {
 fn material() -> impl Strategy<Value = Material> {
     let emission = prop_oneof![Just(Rgb::BLACK), rgb(0.5)];
     (rgb(1.0), rgb(1.0), rgb(1.0), shininess(), any::<bool>(), emission).prop_map(|(ka, kd, ks, s, blinn, ke)| {
-        Material::new(ka, kd, ks, s)
+        Material::builder()
+            .ambient(ka)
+            .diffuse(kd)
+            .specular(ks)
+            .shininess(s)
+            .build()
             .unwrap()
             .with_lobe(if blinn { Lobe::BlinnPhong } else { Lobe::Phong })
             .with_emission(ke)
@@ -154,7 +159,13 @@ fn two_opengl_lights_by_hand() {
             .with_ambient(Rgb::new(0.0, 0.0, 0.2))
             .with_specular(Rgb::BLACK),
     ];
-    let m = Material::new(Rgb::splat(0.5), Rgb::splat(0.6), Rgb::splat(1.0), 1.0).unwrap();
+    let m = Material::builder()
+        .ambient(Rgb::splat(0.5))
+        .diffuse(Rgb::splat(0.6))
+        .specular(Rgb::splat(1.0))
+        .shininess(1.0)
+        .build()
+        .unwrap();
     let c = Lighting::new(Rgb::splat(0.2), &lights, Viewer::OPENGL_DEFAULT).shade(&m, Vec3::ZERO, Vec3::Z);
     let expect = Rgb::new(1.49, 1.25, 1.30);
     assert!((c - expect).abs().max_channel() < 1e-6, "expected {expect:?}, got {c:?}");
@@ -167,7 +178,13 @@ fn one_colour_lights_keep_todays_results() {
     // Light (0, 0.6, 0.8) colour 0.5, eye +z, N = +z, Blinn n = 2: N·L = 0.8,
     // N·H = 1.8/√3.6, lobe = 3.24/3.6 = 0.9. 0.1·0.2 + 0.5·(0.7·0.8 + 0.4·0.9) = 0.48.
     let lights = [Light::directional(Vec3::new(0.0, 0.6, 0.8), Rgb::splat(0.5))];
-    let m = Material::new(Rgb::splat(0.2), Rgb::splat(0.7), Rgb::splat(0.4), 2.0).unwrap();
+    let m = Material::builder()
+        .ambient(Rgb::splat(0.2))
+        .diffuse(Rgb::splat(0.7))
+        .specular(Rgb::splat(0.4))
+        .shininess(2.0)
+        .build()
+        .unwrap();
     let c = Lighting::new(Rgb::splat(0.1), &lights, Viewer::OPENGL_DEFAULT).shade(&m, Vec3::ZERO, Vec3::Z);
     assert!((c.r - 0.48).abs() < 1e-6, "{c:?}");
     assert_eq!(lights[0].ambient(), Rgb::BLACK);
@@ -193,7 +210,13 @@ fn a_long_normal_is_not_a_brighter_one() {
     // unit normal) gave 1.0 when the unnormalised N·L = 1.2 was clamped; now ≈ 0.40.
     let lights = [Light::directional(Vec3::new(0.0, 0.9165, 0.4), Rgb::WHITE)];
     let s = Lighting::new(Rgb::BLACK, &lights, Viewer::OPENGL_DEFAULT);
-    let m = Material::new(Rgb::BLACK, Rgb::WHITE, Rgb::BLACK, 1.0).unwrap();
+    let m = Material::builder()
+        .ambient(Rgb::BLACK)
+        .diffuse(Rgb::WHITE)
+        .specular(Rgb::BLACK)
+        .shininess(1.0)
+        .build()
+        .unwrap();
     let c = s.shade(&m, Vec3::ZERO, Vec3::new(0.0, 0.0, 3.0));
     assert!((c.r - 0.4).abs() < 1e-3, "{c:?}");
     // A zero normal has no direction: ambient and emission only (here black).

@@ -90,8 +90,14 @@ fn par_shade_is_bit_identical_to_shade() {
     for (name, lights, viewer) in scenes() {
         let scene = Lighting::new(Rgb::splat(0.1), &lights, viewer);
         for lobe in [Lobe::BlinnPhong, Lobe::Phong] {
-            let m =
-                Material::new(Rgb::splat(0.2), Rgb::new(0.8, 0.4, 0.1), Rgb::splat(0.5), 50.0).unwrap().with_lobe(lobe);
+            let m = Material::builder()
+                .ambient(Rgb::splat(0.2))
+                .diffuse(Rgb::new(0.8, 0.4, 0.1))
+                .specular(Rgb::splat(0.5))
+                .shininess(50.0)
+                .build()
+                .unwrap()
+                .with_lobe(lobe);
             for &len in &lengths {
                 let n = Soa3 { x: &all[0][..len], y: &all[1][..len], z: &all[2][..len] };
                 let p = Soa3 { x: &all[3][..len], y: &all[4][..len], z: &all[5][..len] };
@@ -112,7 +118,14 @@ fn par_shade_is_bit_identical_to_shade() {
                     continue; // the other kernels: shorter slices, to keep the test quick
                 }
                 let k = PolyFast::new(37.5);
-                let m37 = Material::new(m.ambient(), m.diffuse(), m.specular(), 37.5).unwrap().with_lobe(lobe);
+                let m37 = Material::builder()
+                    .ambient(m.ambient())
+                    .diffuse(m.diffuse())
+                    .specular(m.specular())
+                    .shininess(37.5)
+                    .build()
+                    .unwrap()
+                    .with_lobe(lobe);
                 same_bits(&format!("{what}, poly-fast n = 37.5"), len, |par, out| {
                     let run = if par { par_shade::<PolyFast> } else { shade::<PolyFast> };
                     run(&scene, &m37, &k, samples, out).unwrap();
@@ -145,7 +158,13 @@ fn par_shade_refuses_what_shade_refuses_and_writes_nothing() {
     let short = Soa3 { x: &v[3][..len - 1], y: &v[4][..len - 1], z: &v[5][..len - 1] };
     let point = [Light::point(Vec3::ONE, Rgb::WHITE)];
     let scene = Lighting::new(Rgb::splat(0.1), &point, Viewer::Infinite(Vec3::Z));
-    let m = Material::new(Rgb::splat(0.2), Rgb::splat(0.5), Rgb::splat(0.5), 8.0).unwrap();
+    let m = Material::builder()
+        .ambient(Rgb::splat(0.2))
+        .diffuse(Rgb::splat(0.5))
+        .specular(Rgb::splat(0.5))
+        .shininess(8.0)
+        .build()
+        .unwrap();
     let k = Integer::new(8.0).unwrap();
     let (mut r, mut g, mut b) = (vec![7.0; len], vec![7.0; len], vec![7.0; len]);
     // A point light needs positions.

@@ -26,7 +26,12 @@ fn bary() -> impl Strategy<Value = Vec3> {
 
 fn material() -> impl Strategy<Value = Material> {
     (0.0f32..1.0, 0.0f32..1.0, 0.0f32..1.0, 0.0f32..1000.0, any::<bool>()).prop_map(|(ka, kd, ks, n, blinn)| {
-        Material::new(Rgb::splat(ka), Rgb::new(kd, 0.5 * kd, 1.0 - kd), Rgb::splat(ks), n)
+        Material::builder()
+            .ambient(Rgb::splat(ka))
+            .diffuse(Rgb::new(kd, 0.5 * kd, 1.0 - kd))
+            .specular(Rgb::splat(ks))
+            .shininess(n)
+            .build()
             .unwrap()
             .with_lobe(if blinn { Lobe::BlinnPhong } else { Lobe::Phong })
     })
@@ -160,7 +165,13 @@ proptest! {
 fn prepared_reports_its_scheme_and_matches_the_direct_forms() {
     let lights = [Light::point(Vec3::new(1.0, 2.0, 3.0), Rgb::WHITE)];
     let s = Lighting::new(Rgb::splat(0.1), &lights, Viewer::Local(Vec3::new(0.0, 0.0, 5.0)));
-    let m = Material::new(Rgb::splat(0.2), Rgb::splat(0.6), Rgb::splat(0.4), 30.0).unwrap();
+    let m = Material::builder()
+        .ambient(Rgb::splat(0.2))
+        .diffuse(Rgb::splat(0.6))
+        .specular(Rgb::splat(0.4))
+        .shininess(30.0)
+        .build()
+        .unwrap();
     let t =
         Triangle::new([Vec3::ZERO, Vec3::X, Vec3::Y], [Vec3::Z, Vec3::new(0.6, 0.0, 0.8), Vec3::new(0.0, 0.6, 0.8)]);
     let w = Vec3::new(0.2, 0.3, 0.5);
@@ -221,7 +232,13 @@ fn gouraud_is_not_nan_where_a_vertex_colour_overflowed() {
     // colour at vertex 0 was ∞·0 = NaN; it is C₀ = 0.
     let lights = [Light::directional(Vec3::Z, Rgb::splat(3e38))];
     let s = Lighting::new(Rgb::BLACK, &lights, Viewer::OPENGL_DEFAULT);
-    let m = Material::new(Rgb::BLACK, Rgb::splat(3e38), Rgb::BLACK, 1.0).unwrap();
+    let m = Material::builder()
+        .ambient(Rgb::BLACK)
+        .diffuse(Rgb::splat(3e38))
+        .specular(Rgb::BLACK)
+        .shininess(1.0)
+        .build()
+        .unwrap();
     let t = Triangle::new([Vec3::ZERO, Vec3::X, Vec3::Y], [Vec3::NEG_Z, Vec3::Z, Vec3::Z]);
     let g = Gouraud::new(&s, &m, &t);
     assert_eq!(g.colors()[0], Rgb::BLACK);
@@ -240,7 +257,13 @@ fn phong_shading_on_a_point_face_is_shade_at_that_point() {
     let p = Vec3::new(0.3, 0.7, 0.1);
     let lights = [Light::point(p + Vec3::new(1e-5, 2e-5, 3e-5), Rgb::WHITE)];
     let s = Lighting::new(Rgb::BLACK, &lights, Viewer::Local(p + Vec3::new(-1.0, 2.0, 3.0)));
-    let m = Material::new(Rgb::BLACK, Rgb::splat(0.5), Rgb::WHITE, 500.0).unwrap();
+    let m = Material::builder()
+        .ambient(Rgb::BLACK)
+        .diffuse(Rgb::splat(0.5))
+        .specular(Rgb::WHITE)
+        .shininess(500.0)
+        .build()
+        .unwrap();
     let n = Vec3::new(0.0, 0.6, 0.8);
     let t = Triangle::new([p; 3], [n; 3]);
     let ph = PhongShading::new(&s, &m, &t);

@@ -137,7 +137,12 @@ fn spans_equal_at_on_random_triangles_lights_and_viewers() {
         let viewer = if case % 2 == 0 { Viewer::Local(Vec3::new(0.0, 0.0, 5.0)) } else { Viewer::Infinite(rng.unit()) };
         let lobe = if case % 4 < 2 { Lobe::BlinnPhong } else { Lobe::Phong };
         let shininess = [1.0, 8.0, 37.5, 120.0][case % 4];
-        let m = Material::new(Rgb::splat(0.1), Rgb::new(0.6, 0.5, 0.4), Rgb::splat(0.5), shininess)
+        let m = Material::builder()
+            .ambient(Rgb::splat(0.1))
+            .diffuse(Rgb::new(0.6, 0.5, 0.4))
+            .specular(Rgb::splat(0.5))
+            .shininess(shininess)
+            .build()
             .unwrap()
             .with_lobe(lobe);
         let scene = Lighting::new(Rgb::splat(0.2), &lights, viewer);
@@ -159,7 +164,13 @@ fn cancelling_normals_fall_back_to_the_face_normal_as_at_does() {
         Light::directional(Vec3::new(0.3, 0.2, 1.0), Rgb::WHITE),
         Light::point(Vec3::new(0.2, 0.3, 2.0), Rgb::splat(0.7)),
     ];
-    let m = Material::new(Rgb::splat(0.1), Rgb::splat(0.6), Rgb::splat(0.4), 20.0).unwrap();
+    let m = Material::builder()
+        .ambient(Rgb::splat(0.1))
+        .diffuse(Rgb::splat(0.6))
+        .specular(Rgb::splat(0.4))
+        .shininess(20.0)
+        .build()
+        .unwrap();
     let t = Triangle::new([Vec3::ZERO, Vec3::X, Vec3::Y], [Vec3::X, Vec3::NEG_X, Vec3::Z]);
     // Along the edge, ever closer to the cancelling midpoint, then exactly on it.
     let mut w: [Vec<f32>; 3] = Default::default();
@@ -187,7 +198,13 @@ fn zero_area_faces_match_at() {
         Light::directional(Vec3::new(0.0, 0.6, 0.8), Rgb::WHITE),
         Light::point(Vec3::new(1.0, 1.0, 1.0), Rgb::splat(0.5)),
     ];
-    let m = Material::new(Rgb::splat(0.1), Rgb::splat(0.6), Rgb::splat(0.4), 30.0).unwrap();
+    let m = Material::builder()
+        .ambient(Rgb::splat(0.1))
+        .diffuse(Rgb::splat(0.6))
+        .specular(Rgb::splat(0.4))
+        .shininess(30.0)
+        .build()
+        .unwrap();
     let scene = Lighting::new(Rgb::splat(0.2), &lights, Viewer::Local(Vec3::new(0.0, 0.0, 4.0)));
     let mut rng = Rng(7);
     let collinear = [Vec3::ZERO, Vec3::X, Vec3::X * 2.0];
@@ -207,7 +224,13 @@ fn zero_area_faces_match_at() {
 fn nan_weights_give_nan_as_at_does() {
     let lights = [Light::directional(Vec3::Z, Rgb::WHITE)];
     let scene = Lighting::new(Rgb::BLACK, &lights, Viewer::OPENGL_DEFAULT);
-    let m = Material::new(Rgb::BLACK, Rgb::WHITE, Rgb::BLACK, 1.0).unwrap();
+    let m = Material::builder()
+        .ambient(Rgb::BLACK)
+        .diffuse(Rgb::WHITE)
+        .specular(Rgb::BLACK)
+        .shininess(1.0)
+        .build()
+        .unwrap();
     let t = Triangle::new([Vec3::ZERO, Vec3::X, Vec3::Y], [Vec3::Z, Vec3::X, Vec3::Y]);
     let p = Scheme::Phong.prepare(&scene, &m, &t);
     let w = [vec![f32::NAN, 1.0], vec![0.0, 0.0], vec![0.0, 0.0]];
@@ -229,7 +252,12 @@ fn per_sample_albedo_multiplies_the_lit_parts_in_every_scheme() {
         let lights: Vec<Light> = (0..1 + case % 4).map(|_| light(&mut rng)).collect();
         let viewer = if case % 2 == 0 { Viewer::Local(Vec3::new(0.0, 0.0, 5.0)) } else { Viewer::Infinite(rng.unit()) };
         let lobe = if case % 4 < 2 { Lobe::BlinnPhong } else { Lobe::Phong };
-        let m = Material::new(Rgb::splat(0.1), Rgb::new(0.6, 0.5, 0.4), Rgb::splat(0.5), [4.0, 30.0, 90.0][case % 3])
+        let m = Material::builder()
+            .ambient(Rgb::splat(0.1))
+            .diffuse(Rgb::new(0.6, 0.5, 0.4))
+            .specular(Rgb::splat(0.5))
+            .shininess([4.0, 30.0, 90.0][case % 3])
+            .build()
             .unwrap()
             .with_lobe(lobe);
         let scene = Lighting::new(Rgb::splat(0.2), &lights, viewer);

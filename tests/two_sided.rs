@@ -9,7 +9,13 @@ use phong::{Light, Lighting, Material, Rgb, Viewer};
 fn back_lit() -> ([Light; 1], Triangle, Material) {
     let lights = [Light::directional(Vec3::new(0.0, 0.6, -0.8), Rgb::WHITE)];
     let t = Triangle::new([Vec3::ZERO, Vec3::X, Vec3::Y], [Vec3::Z; 3]);
-    let m = Material::new(Rgb::splat(0.2), Rgb::splat(0.5), Rgb::splat(0.25), 8.0).unwrap();
+    let m = Material::builder()
+        .ambient(Rgb::splat(0.2))
+        .diffuse(Rgb::splat(0.5))
+        .specular(Rgb::splat(0.25))
+        .shininess(8.0)
+        .build()
+        .unwrap();
     (lights, t, m)
 }
 
@@ -41,7 +47,13 @@ fn every_scheme_lights_the_back_with_the_flipped_normal() {
 #[test]
 fn back_material_shows_on_the_back_only() {
     let (lights, t, front) = back_lit();
-    let back = Material::new(Rgb::BLACK, Rgb::new(0.0, 0.5, 0.0), Rgb::BLACK, 1.0).unwrap();
+    let back = Material::builder()
+        .ambient(Rgb::BLACK)
+        .diffuse(Rgb::new(0.0, 0.5, 0.0))
+        .specular(Rgb::BLACK)
+        .shininess(1.0)
+        .build()
+        .unwrap();
     let s = Lighting::new(Rgb::BLACK, &lights, Viewer::Infinite(Vec3::NEG_Z)).with_back_material(&back);
     // Back seen: green only, 0.5·0.8.
     let c = PhongShading::new(&s, &front, &t).at(Vec3::splat(1.0 / 3.0));
@@ -61,7 +73,13 @@ fn phong_shading_decides_per_sample_and_gouraud_per_vertex() {
     let lights = [Light::directional(Vec3::X, Rgb::WHITE)];
     let n = [Vec3::new(0.8, 0.0, 0.6), Vec3::new(-0.8, 0.0, 0.6), Vec3::new(-0.8, 0.0, 0.6)];
     let t = Triangle::new([Vec3::ZERO, Vec3::new(1.0, 0.0, 0.0), Vec3::new(0.0, 1.0, 0.0)], n);
-    let m = Material::new(Rgb::BLACK, Rgb::WHITE, Rgb::BLACK, 1.0).unwrap();
+    let m = Material::builder()
+        .ambient(Rgb::BLACK)
+        .diffuse(Rgb::WHITE)
+        .specular(Rgb::BLACK)
+        .shininess(1.0)
+        .build()
+        .unwrap();
     let eye = Viewer::Infinite(Vec3::new(1.0, 0.0, -0.2));
     let one = Lighting::new(Rgb::BLACK, &lights, eye);
     let two = one.with_two_sided(true);

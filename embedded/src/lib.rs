@@ -139,8 +139,19 @@ pub fn run(sink: &mut dyn Sink) {
 
     // `shade` with a directional, a point (attenuated) and a spot light, Phong and
     // Blinn-Phong materials, infinite and local viewers.
-    let plastic = Material::new(Rgb::splat(0.1), Rgb::new(0.7, 0.2, 0.1), Rgb::splat(0.5), 40.0).ok();
-    let metal = Material::new(Rgb::splat(0.05), Rgb::new(0.3, 0.3, 0.35), Rgb::new(0.9, 0.8, 0.6), 120.0)
+    let plastic = Material::builder()
+        .ambient(Rgb::splat(0.1))
+        .diffuse(Rgb::new(0.7, 0.2, 0.1))
+        .specular(Rgb::splat(0.5))
+        .shininess(40.0)
+        .build()
+        .ok();
+    let metal = Material::builder()
+        .ambient(Rgb::splat(0.05))
+        .diffuse(Rgb::new(0.3, 0.3, 0.35))
+        .specular(Rgb::new(0.9, 0.8, 0.6))
+        .shininess(120.0)
+        .build()
         .ok()
         .map(|m| m.with_lobe(Lobe::Phong));
     let point = Light::point(Vec3::new(1.0, 2.0, 3.0), Rgb::new(1.0, 0.9, 0.8)).with_attenuation(1.0, 0.1, 0.02).ok();

@@ -139,7 +139,9 @@ fn append(into: &mut Mesh, material_of: &mut Vec<u8>, m: &Mesh, material: u8) {
 
 /// The benchmark scene.
 pub fn scene() -> Scene {
-    let mat = |a: Rgb, d: Rgb, s: Rgb, n: f32, lobe: Lobe| Material::new(a, d, s, n).unwrap().with_lobe(lobe);
+    let mat = |a: Rgb, d: Rgb, s: Rgb, n: f32, lobe: Lobe| {
+        Material::builder().ambient(a).diffuse(d).specular(s).shininess(n).build().unwrap().with_lobe(lobe)
+    };
     let materials = vec![
         // The ground: tiles (the texture multiplies kd), a broad dull highlight.
         mat(Rgb::splat(0.4), Rgb::splat(0.8), Rgb::splat(0.08), 6.0, Lobe::BlinnPhong),

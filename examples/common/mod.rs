@@ -8,8 +8,8 @@
 //! - [`visibility`]: the same rasteriser writing a visibility buffer (front triangle and
 //!   weights per pixel) for deferred shading;
 //! - [`frame`]: the frame benchmark's procedural scene and its two shading paths;
-//! - [`text`]: a system font for labels, drawn with `plotters` (optional: without a font
-//!   the images are the same, unlabelled).
+//! - [`text`]: labels drawn with `plotters` in DejaVu Sans, which ships with the examples
+//!   (`examples/fonts/`), so they never depend on the machine's fonts.
 //!
 //! Shading happens in linear RGB, in the callback you pass to [`raster::draw_mesh`], with
 //! `phong`'s public API; encoding to sRGB happens once, when a canvas is written.

@@ -32,9 +32,19 @@ pub fn two_sided(calls: &mut u64) -> Figure {
         Light::point(Vec3::new(-0.4, 1.2, -0.3), Rgb::splat(1.6)).with_attenuation(1.0, 0.0, 0.3).expect("valid");
     // And a dim light from the front, low: it reaches the outside (the front faces) only.
     let lights = [lamp, Light::directional(Vec3::new(-0.6, -0.3, 1.0), Rgb::splat(0.5))];
-    let clay = Material::new(Rgb::new(0.75, 0.28, 0.16), Rgb::new(0.75, 0.28, 0.16), Rgb::splat(0.3), 40.0)
+    let clay = Material::builder()
+        .ambient(Rgb::new(0.75, 0.28, 0.16))
+        .diffuse(Rgb::new(0.75, 0.28, 0.16))
+        .specular(Rgb::splat(0.3))
+        .shininess(40.0)
+        .build()
         .expect("valid material");
-    let glaze = Material::new(Rgb::new(0.2, 0.45, 0.7), Rgb::new(0.2, 0.45, 0.7), Rgb::splat(0.5), 80.0)
+    let glaze = Material::builder()
+        .ambient(Rgb::new(0.2, 0.45, 0.7))
+        .diffuse(Rgb::new(0.2, 0.45, 0.7))
+        .specular(Rgb::splat(0.5))
+        .shininess(80.0)
+        .build()
         .expect("valid material");
     let one = Lighting::new(Rgb::splat(0.06), &lights, Viewer::Local(camera.eye));
     let scenes = [

@@ -202,7 +202,14 @@ impl Gen {
     fn material(&mut self, shininess: f32) -> Material {
         let lobe = if self.chance(0.5) { Lobe::Phong } else { Lobe::BlinnPhong };
         let ks = if self.chance(0.1) { Rgb::BLACK } else { self.color(1.0) };
-        let m = Material::new(self.color(1.0), self.color(1.0), ks, shininess).expect("valid material").with_lobe(lobe);
+        let m = Material::builder()
+            .ambient(self.color(1.0))
+            .diffuse(self.color(1.0))
+            .specular(ks)
+            .shininess(shininess)
+            .build()
+            .expect("valid material")
+            .with_lobe(lobe);
         if self.chance(0.2) { m.with_emission(self.color(1.0)).expect("valid emission") } else { m }
     }
 

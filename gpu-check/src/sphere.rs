@@ -29,7 +29,12 @@ pub fn render(gpu: &Gpu, path: &str) -> Result<(u8, u64), String> {
     ];
     let viewer = Viewer::Local(Vec3::new(0.0, 0.0, 5.0));
     let ambient = Rgb::splat(0.1);
-    let material = Material::new(Rgb::new(0.6, 0.1, 0.1), Rgb::new(0.7, 0.12, 0.1), Rgb::splat(0.6), 60.0)
+    let material = Material::builder()
+        .ambient(Rgb::new(0.6, 0.1, 0.1))
+        .diffuse(Rgb::new(0.7, 0.12, 0.1))
+        .specular(Rgb::splat(0.6))
+        .shininess(60.0)
+        .build()
         .map_err(|e| e.to_string())?;
     let scene = Lighting::new(ambient, &lights, viewer);
 

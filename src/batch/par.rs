@@ -36,7 +36,7 @@ pub const PAR_CHUNK: usize = 4096;
 /// use glam::Vec3;
 /// let lights = [Light::directional(Vec3::new(0.0, 0.6, 0.8), Rgb::WHITE)];
 /// let scene = Lighting::new(Rgb::BLACK, &lights, Viewer::Infinite(Vec3::Z));
-/// let m = Material::new(Rgb::BLACK, Rgb::splat(0.5), Rgb::splat(0.5), 2.0)?;
+/// let m = Material::builder().ambient(Rgb::BLACK).diffuse(Rgb::splat(0.5)).specular(Rgb::splat(0.5)).shininess(2.0).build()?;
 /// let count = 10_000;
 /// let z: Vec<f32> = (0..count).map(|i| 1.0 + i as f32 / count as f32).collect();
 /// let zero = vec![0.0; count];
@@ -72,7 +72,7 @@ pub fn par_shade<K: PowerKernel + Sync>(
 /// use glam::Vec3;
 /// let lights = [Light::directional(Vec3::Z, Rgb::WHITE)];
 /// let scene = Lighting::new(Rgb::BLACK, &lights, Viewer::Infinite(Vec3::Z));
-/// let m = Material::new(Rgb::BLACK, Rgb::BLACK, Rgb::WHITE, 50.0)?;
+/// let m = Material::builder().ambient(Rgb::BLACK).diffuse(Rgb::BLACK).specular(Rgb::WHITE).shininess(50.0).build()?;
 /// let (zero, one) = (vec![0.0; 9000], vec![1.0; 9000]);
 /// let (mut r, mut g, mut b) = (vec![0.0; 9000], vec![0.0; 9000], vec![0.0; 9000]);
 /// let k = par_shade_at(&scene, &m, Precision::Srgb8, Soa3 { x: &zero, y: &zero, z: &one }.into(),

@@ -4,8 +4,8 @@
 //! A *shading scheme* decides where on a triangle the lighting model is evaluated and how
 //! the results are spread over the face; the model itself (ambient, Lambert, and the
 //! specular lobes including Phong's `(R·V)^n`) is the [reflection model](crate::reflection),
-//! summed over lights by [`Lighting::shade`](crate::Lighting::shade). The seed document
-//! insists the two are not the same thing: *Phong shading* ([`PhongShading`]) is an
+//! summed over lights by [`Lighting::shade`](crate::Lighting::shade). Classic texts
+//! insist the two are not the same thing: *Phong shading* ([`PhongShading`]) is an
 //! interpolation scheme that can drive either lobe, and the Phong *reflection model*
 //! ([`reflection::phong`](crate::reflection::phong)) can be used with any scheme.
 //!
@@ -42,7 +42,7 @@
 //! use glam::Vec3;
 //! let lights = [Light::directional(Vec3::new(0.0, 0.0, 1.0), Rgb::WHITE)];
 //! let scene = Lighting::new(Rgb::splat(0.1), &lights, Viewer::OPENGL_DEFAULT);
-//! let m = Material::new(Rgb::splat(0.2), Rgb::splat(0.7), Rgb::splat(0.3), 40.0)?;
+//! let m = Material::builder().ambient(Rgb::splat(0.2)).diffuse(Rgb::splat(0.7)).specular(Rgb::splat(0.3)).shininess(40.0).build()?;
 //! let t = Triangle::new([Vec3::ZERO, Vec3::X, Vec3::Y], [Vec3::Z, Vec3::Z, Vec3::Z]);
 //!
 //! let scheme = Scheme::cheapest(&scene, &m, &t, 0.5 / 255.0);

@@ -147,7 +147,7 @@ impl Prepared<'_> {
     /// use glam::Vec3;
     /// let l = [Light::directional(Vec3::Z, Rgb::WHITE)];
     /// let s = Lighting::new(Rgb::BLACK, &l, Viewer::OPENGL_DEFAULT);
-    /// let m = Material::new(Rgb::BLACK, Rgb::WHITE, Rgb::BLACK, 1.0)?;
+    /// let m = Material::builder().ambient(Rgb::BLACK).diffuse(Rgb::WHITE).specular(Rgb::BLACK).shininess(1.0).build()?;
     /// let t = Triangle::new([Vec3::ZERO, Vec3::X, Vec3::Y], [Vec3::Z, Vec3::X, Vec3::Z]);
     /// // Two samples: vertex 0 (N = +z, N·L = 1) and halfway to vertex 1 (N·L = 1/√2).
     /// let (w0, w1, w2) = ([1.0, 0.5], [0.0, 0.5], [0.0, 0.0]);
@@ -195,7 +195,7 @@ impl Prepared<'_> {
     /// use glam::Vec3;
     /// let l = [Light::directional(Vec3::Z, Rgb::WHITE)];
     /// let s = Lighting::new(Rgb::BLACK, &l, Viewer::OPENGL_DEFAULT);
-    /// let m = Material::new(Rgb::BLACK, Rgb::BLACK, Rgb::WHITE, 50.0)?;
+    /// let m = Material::builder().ambient(Rgb::BLACK).diffuse(Rgb::BLACK).specular(Rgb::WHITE).shininess(50.0).build()?;
     /// // +x and −x cancel halfway: the face normal +z is used there, H = +z, 1⁵⁰ = 1.
     /// let t = Triangle::new([Vec3::ZERO, Vec3::X, Vec3::Y], [Vec3::X, Vec3::NEG_X, Vec3::Z]);
     /// let (w0, w1, w2) = ([0.5], [0.5], [0.0]);
@@ -474,7 +474,13 @@ mod tests {
         // Along the edge at x: N·L = 1/√((x − 0.5)² + 1): 1 at x = 0.5, 1/√1.25 at the ends.
         let l = [Light::point(Vec3::new(0.5, 0.0, 1.0), Rgb::WHITE)];
         let s = Lighting::new(Rgb::BLACK, &l, Viewer::OPENGL_DEFAULT);
-        let m = Material::new(Rgb::BLACK, Rgb::WHITE, Rgb::BLACK, 1.0).unwrap();
+        let m = Material::builder()
+            .ambient(Rgb::BLACK)
+            .diffuse(Rgb::WHITE)
+            .specular(Rgb::BLACK)
+            .shininess(1.0)
+            .build()
+            .unwrap();
         let t = Triangle::new([Vec3::ZERO, Vec3::X, Vec3::Y], [Vec3::Z; 3]);
         // More samples than one chunk, so the second chunk's positions are checked too.
         const COUNT: usize = SPAN_CHUNK + 3;
@@ -493,7 +499,13 @@ mod tests {
     fn flat_fills_and_gouraud_interpolates() {
         let l = [Light::directional(Vec3::Z, Rgb::WHITE)];
         let s = Lighting::new(Rgb::BLACK, &l, Viewer::OPENGL_DEFAULT);
-        let m = Material::new(Rgb::BLACK, Rgb::WHITE, Rgb::BLACK, 1.0).unwrap();
+        let m = Material::builder()
+            .ambient(Rgb::BLACK)
+            .diffuse(Rgb::WHITE)
+            .specular(Rgb::BLACK)
+            .shininess(1.0)
+            .build()
+            .unwrap();
         // N·L = 1, 0 (facing away) and 0.8 at the corners; the face normal is +z.
         let t = Triangle::new([Vec3::ZERO, Vec3::X, Vec3::Y], [Vec3::Z, Vec3::NEG_Z, Vec3::new(0.6, 0.0, 0.8)]);
         let w = [&[0.5, 0.0, 0.25], &[0.5, 0.0, 0.25], &[0.0, 1.0, 0.5]];

@@ -102,12 +102,12 @@ mod bare {
     pub extern "C" fn _start() -> ! {
         let lights = [Light::directional(black_box(Vec3::new(0.3, 0.5, 1.0)), black_box(Rgb::WHITE))];
         let scene = Lighting::new(black_box(Rgb::splat(0.1)), &lights, Viewer::Infinite(black_box(Vec3::Z)));
-        let m = Material::new(
-            black_box(Rgb::splat(0.1)),
-            black_box(Rgb::new(0.7, 0.2, 0.1)),
-            black_box(Rgb::splat(0.5)),
-            32.0,
-        );
+        let m = Material::builder()
+            .ambient(black_box(Rgb::splat(0.1)))
+            .diffuse(black_box(Rgb::new(0.7, 0.2, 0.1)))
+            .specular(black_box(Rgb::splat(0.5)))
+            .shininess(32.0)
+            .build();
         if let Ok(m) = m {
             loop {
                 black_box(shade(&scene, &m, black_box(Vec3::Z)));

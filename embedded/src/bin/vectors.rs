@@ -80,7 +80,15 @@ mod target {
     fn cost_lines() {
         let lights = [Light::directional(Vec3::new(0.3, 0.5, 1.0), Rgb::WHITE)];
         let scene = Lighting::new(Rgb::splat(0.1), &lights, Viewer::Infinite(Vec3::Z));
-        let Ok(m) = Material::new(Rgb::splat(0.1), Rgb::new(0.7, 0.2, 0.1), Rgb::splat(0.5), 32.0) else { return };
+        let Ok(m) = Material::builder()
+            .ambient(Rgb::splat(0.1))
+            .diffuse(Rgb::new(0.7, 0.2, 0.1))
+            .specular(Rgb::splat(0.5))
+            .shininess(32.0)
+            .build()
+        else {
+            return;
+        };
         let base = count(|n| Rgb::new(n.x, n.y, n.z));
         let per_call = |ticks: u32| (ticks.saturating_sub(base) as f32) * 40.0 / CALLS as f32;
         hprintln!(
