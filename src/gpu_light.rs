@@ -27,8 +27,7 @@ use crate::{Light, Source};
 /// and `specular` scale the two terms. `From<Light>` copies [`Light::ambient`],
 /// [`Light::diffuse`] and [`Light::specular`]; a one-colour light has `ambient` = black and
 /// `diffuse` = `specular`, for which the WGSL `phong_shade` computes exactly what
-/// [`Lighting::shade`](crate::Lighting::shade) does (with a non-black light ambient the GPU
-/// sums `(Ia + Σ fᵢ·Iaᵢ) ⊙ ka` in that order, which may round differently from the CPU).
+/// [`Lighting::shade`](crate::Lighting::shade) does, in the same order of operations.
 ///
 /// Directions are stored normalised, as [`Light`] holds them; `spot_cos_cutoff` is the
 /// cosine the CPU compares with, so GPU and CPU test the cone edge against the same number.

@@ -57,7 +57,8 @@ fn phong_add_light(
     }
     // ∞·0 → 0: a colour channel of 0 times an overflowed factor (inverse-square light very
     // close) adds nothing.
-    out.diffuse += phong_mul_limit(light.diffuse, f) * clamp(n_dot_l, 0.0, 1.0);
+    // The CPU's order: the factor times the scalar first, then the colour.
+    out.diffuse += light.diffuse * (incident.w * clamp(n_dot_l, 0.0, 1.0));
     if specular_on {
         var lobe: f32;
         if material.lobe == PHONG_LOBE_PHONG {
@@ -67,16 +68,17 @@ fn phong_add_light(
         }
         // A zero lobe adds exactly nothing (and skipping it avoids ∞·0).
         if lobe != 0.0 {
-            out.specular += phong_mul_limit(light.specular, f) * lobe;
+            out.specular += light.specular * (incident.w * lobe);
         }
     }
     return out;
 }
 
-// The parts of the colour from the sums: ke + (Ia + Σ fᵢIaᵢ) ⊙ ka, kd ⊙ Σ…, ks ⊙ Σ….
+// The parts of the colour from the sums: ke + (Ia ⊙ ka + (Σ fᵢIaᵢ) ⊙ ka), kd ⊙ Σ…, ks ⊙ Σ…,
+// in the CPU's order.
 fn phong_finish(sums: PhongSums, material: GpuMaterial, scene_ambient: vec3<f32>) -> PhongShadeParts {
     return PhongShadeParts(
-        material.emission + (scene_ambient + sums.ambient) * material.ambient,
+        material.emission + (scene_ambient * material.ambient + phong_mul_limit(sums.ambient, material.ambient)),
         phong_mul_limit(sums.diffuse, material.diffuse),
         phong_mul_limit(sums.specular, material.specular),
     );

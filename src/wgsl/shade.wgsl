@@ -6,7 +6,7 @@
 //   fn phong_light_count() -> u32
 //   fn phong_light(i: u32) -> GpuLight
 
-// The colour parts at `position` with unit outward `normal`: emission + ambient, diffuse,
+// The colour parts at `position` with outward `normal` (any length: normalised here): emission + ambient, diffuse,
 // specular; linear RGB, unclamped.
 fn phong_shade_parts(
     material: GpuMaterial,
@@ -15,17 +15,19 @@ fn phong_shade_parts(
     position: vec3<f32>,
     normal: vec3<f32>,
 ) -> PhongShadeParts {
+    // One normal policy with the CPU: the normal is normalised (any length; zero is unlit).
+    let n = phong_unit_and_length(normal).xyz;
     let v = phong_to_viewer(viewer, position);
     let specular_on = phong_specular_on(material, v);
     var sums = phong_sums_zero();
     let count = phong_light_count();
     for (var i = 0u; i < count; i += 1u) {
-        sums = phong_add_light(sums, phong_light(i), material, position, normal, v, specular_on);
+        sums = phong_add_light(sums, phong_light(i), material, position, n, v, specular_on);
     }
     return phong_finish(sums, material, scene_ambient);
 }
 
-// The colour at `position` with unit outward `normal`: linear RGB, unclamped (HDR).
+// The colour at `position` with outward `normal` (normalised here): linear RGB, unclamped (HDR).
 fn phong_shade(
     material: GpuMaterial,
     scene_ambient: vec3<f32>,
