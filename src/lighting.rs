@@ -377,7 +377,7 @@ fn infinite_factor(light: &Light, f: Real, n_dot_l: Real, lobe: Real) -> (Rgb, R
     (diffuse, specular)
 }
 
-// Hand-worked cases, including the seed's examples and OpenGL's default state.
+// Hand-worked cases, including the course notes' examples (docs/model.md) and OpenGL's default state.
 #[cfg(test)]
 mod tests {
     use super::super::real::Real;

@@ -18,10 +18,20 @@ fn integer_exponent(n: f32) -> Option<u32> {
     (n <= MAX_N && n == (n as u32) as f32).then_some(n as u32)
 }
 
-/// `2^(−e/n)`, rounded to f32: bases below it have `x^n < 2^(−e)` (0 for `n = 0`, where
-/// nothing is flushed).
-fn flush_below(n: u32, e: f64) -> f32 {
-    if n == 0 { 0.0 } else { crate::math::powf(2.0_f64, -e / f64::from(n)) as f32 }
+/// A flush threshold just below `2^(−e/n)`: bases below it have `x^n < 2^(−e)` (0 for
+/// `n = 0`, where nothing is flushed).
+///
+/// Computed in f32 only (no f64 on an f32 target): `−e/n` rounds with an absolute error of
+/// at most `2⁻²⁰` (`|e/n| ≤ 152`), which `exp2` turns into a relative error of at most
+/// `2⁻²⁰·ln 2 ≈ 6.6e-7`, plus `exp2`'s own few ulps. Multiplying by `1 − 2⁻¹⁷` puts the
+/// result below the true `2^(−e/n)` with a margin of 8× that, so no base whose power
+/// reaches `2^(−e)` is ever flushed; a few bases just below it are computed instead of
+/// flushed, which keeps each kernel's contract (see `below` of [`Integer`] and
+/// [`IntegerWide`]).
+fn flush_below(n: u32, e: f32) -> f32 {
+    #[allow(clippy::cast_precision_loss, reason = "n ≤ 2²⁴ is exact in f32")]
+    let n = n as f32;
+    if n == 0.0 { 0.0 } else { crate::math::exp2(-e / n) * (1.0 - 1.0 / 131_072.0) }
 }
 
 /// `clamp(x, 0, 1)^n` by repeated squaring in f32, for integer `n ∈ [0, 2²⁴]`.
@@ -45,9 +55,11 @@ fn flush_below(n: u32, e: f64) -> f32 {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Integer {
     n: u32,
-    /// `2^(−126/n)`: bases below it give a result below `2⁻¹²⁶` and are flushed to 0 first,
-    /// so no squaring ever produces a subnormal (which costs a microcode assist per lane on
-    /// x86: measured 10–20 ns per value at n = 128…1000 without this).
+    /// Just below `2^(−126/n)` (see `flush_below`): bases below it give a result below
+    /// `2⁻¹²⁶` and are flushed to 0 first, so almost no squaring produces a subnormal (which
+    /// costs a microcode assist per lane on x86: measured 10–20 ns per value at n =
+    /// 128…1000 without this). The few bases between it and `2^(−126/n)` are squared as
+    /// usual: their results are below `2⁻¹²⁶` either way (absolute error < `2⁻¹²⁶`).
     below: f32,
 }
 
@@ -125,8 +137,10 @@ pub struct IntegerWide {
     /// `2^(−152/n)`: bases below it give `x^n < 2⁻¹⁵²`, which rounds to 0 in f32, and are
     /// flushed to 0 first. Then every partial product `x^(2^i) ≥ x^n ≥ 2⁻¹⁵²` is a normal
     /// f64: without this, tiny bases (say 1e-30 at `n = 50`) went through subnormal f64
-    /// squares, which cost a microcode assist per lane. The margin 2⁻² over the rounding
-    /// threshold `2⁻¹⁵⁰` covers the f32 rounding of `below` for every `n ≤ 2²⁴`.
+    /// squares, which cost a microcode assist per lane. `below` is computed in f32 just
+    /// under `2^(−152/n)` (see `flush_below`), so it never flushes a result that would not
+    /// round to 0, and the partial products of the few bases just under it are still far
+    /// above f64's subnormals.
     below: f32,
 }
 
@@ -185,6 +199,25 @@ impl PowerKernel for IntegerWide {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn flush_thresholds_sit_just_below_two_to_the_minus_e_over_n() {
+        // `below^n < 2^(−e)` (nothing whose power reaches 2^(−e) is flushed), and not by
+        // much: `(below·(1 + 2⁻¹⁵))^n ≥ 2^(−e)`. Checked in f64 here, in the test only.
+        for n in [1_u32, 2, 3, 5, 7, 10, 37, 50, 128, 1000, 65_537, 1 << 20, 1 << 24] {
+            for e in [126.0_f32, 152.0] {
+                if e / n as f32 > 149.0 {
+                    // 2^(−e/n) is below f32's least subnormal: `below` is 0, nothing to flush.
+                    assert_eq!(flush_below(n, e), 0.0);
+                    continue;
+                }
+                let b = f64::from(flush_below(n, e));
+                let log2 = |x: f64| x.log2() * f64::from(n);
+                assert!(log2(b) < -f64::from(e), "n = {n}, e = {e}: below = {b:e} flushes a power ≥ 2^-e");
+                assert!(log2(b * (1.0 + 2f64.powi(-15))) >= -f64::from(e), "n = {n}, e = {e}: below = {b:e} too low");
+            }
+        }
+    }
 
     #[test]
     fn hand_worked() {

@@ -12,8 +12,8 @@ const MAGIC: f32 = 12_582_912.0;
 /// `x^n` from a table of `x_i^n` at `x_i = i/256`, `i = 0..=256`, linearly interpolated.
 ///
 /// Like the shininess table of Mesa's old software fixed-function path (256 entries,
-/// rebuilt per exponent, interpolated between them). The table holds `x_i^n` computed in
-/// f64 and rounded; between the nodes the error is the interpolation error
+/// rebuilt per exponent, interpolated between them). The table holds `x_i^n` computed by
+/// f32 `powf` (no f64 at run time); between the nodes the error is the interpolation error
 /// `≈ h²/8·n(n−1)·x^(n−2)` with `h = 1/256`, which explodes for sharp highlights: the
 /// whole lobe of `n = 1000` lies within 4 intervals of 1.
 ///
@@ -37,7 +37,7 @@ pub struct Table {
 }
 
 impl Table {
-    /// The table for exponent `n` (read as `clamp(n, 0, f32::MAX)`, NaN as 0): 257 f64
+    /// The table for exponent `n` (read as `clamp(n, 0, f32::MAX)`, NaN as 0): 257 f32
     /// powers, once per material.
     ///
     /// ```
@@ -49,8 +49,12 @@ impl Table {
         let n = sanitize_exponent(n);
         let mut tab = [0.0_f32; SIZE + 1];
         for (i, t) in tab.iter_mut().enumerate() {
-            let x = i as f64 / SIZE as f64;
-            *t = if n > 0.0 { math::powf(x, f64::from(n)) as f32 } else { 1.0 };
+            // `i/256` is exact in f32; the node is f32 `powf` (within an ulp or so of the
+            // exact power, far below the interpolation error between nodes), so building
+            // the table needs no f64 on an f32 target.
+            #[allow(clippy::cast_precision_loss, reason = "i ≤ 256 is exact in f32")]
+            let x = i as f32 / SIZE as f32;
+            *t = if n > 0.0 { math::powf(x, n) } else { 1.0 };
         }
         Table { n, tab }
     }
@@ -85,7 +89,7 @@ mod tests {
     use super::*;
 
     #[test]
-    fn nodes_are_the_f64_powers_and_ends_are_exact() {
+    fn nodes_are_the_powers_and_ends_are_exact() {
         let t = Table::new(4.0);
         assert_eq!(t.pow(0.25), 1.0 / 256.0); // node 64: 0.25⁴
         assert_eq!(t.pow(1.0), 1.0);
