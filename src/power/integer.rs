@@ -22,8 +22,8 @@ fn integer_exponent(n: f32) -> Option<u32> {
 /// `n = 0`, where nothing is flushed).
 ///
 /// Computed in f32 only (no f64 on an f32 target): `−e/n` rounds with an absolute error of
-/// at most `2⁻²⁰` (`|e/n| ≤ 152`), which `exp2` turns into a relative error of at most
-/// `2⁻²⁰·ln 2 ≈ 6.6e-7`, plus `exp2`'s own few ulps. Multiplying by `1 − 2⁻¹⁷` puts the
+/// at most `2⁻²⁰` (`|e/n| ≤ 152`), which `2^x` turns into a relative error of at most
+/// `2⁻²⁰·ln 2 ≈ 6.6e-7`, plus `powf`'s own few ulps. Multiplying by `1 − 2⁻¹⁷` puts the
 /// result below the true `2^(−e/n)` with a margin of 8× that, so no base whose power
 /// reaches `2^(−e)` is ever flushed; a few bases just below it are computed instead of
 /// flushed, which keeps each kernel's contract (see `below` of [`Integer`] and
@@ -31,7 +31,8 @@ fn integer_exponent(n: f32) -> Option<u32> {
 fn flush_below(n: u32, e: f32) -> f32 {
     #[allow(clippy::cast_precision_loss, reason = "n ≤ 2²⁴ is exact in f32")]
     let n = n as f32;
-    if n == 0.0 { 0.0 } else { crate::math::exp2(-e / n) * (1.0 - 1.0 / 131_072.0) }
+    // `powf(2, ·)` rather than `exp2`: libm's `exp2f` evaluates in f64.
+    if n == 0.0 { 0.0 } else { crate::math::powf(2.0_f32, -e / n) * (1.0 - 1.0 / 131_072.0) }
 }
 
 /// `clamp(x, 0, 1)^n` by repeated squaring in f32, for integer `n ∈ [0, 2²⁴]`.
