@@ -79,6 +79,12 @@ fn main() {
             }
         }
     }
+    // `BATCH_SCENES_ONLY=<text>` keeps the cases whose name contains it (for `perf record`);
+    // the ratios are then skipped.
+    let only = std::env::var("BATCH_SCENES_ONLY").ok();
+    if let Some(o) = &only {
+        cases.retain(|c| c.name.contains(o.as_str()));
+    }
     let mut out = [vec![0.0f32; TILE], vec![0.0; TILE], vec![0.0; TILE]];
     let mut t = vec![Vec::new(); cases.len()];
     for _ in 0..ROUNDS {
@@ -122,6 +128,9 @@ fn main() {
         let mut v = ts.clone();
         let (lo, hi) = (v.iter().copied().fold(f64::MAX, f64::min), v.iter().copied().fold(0.0, f64::max));
         println!("| {} | {:.3} | {lo:.3} | {hi:.3} |", c.name, median(&mut v));
+    }
+    if only.is_some() {
+        return;
     }
     let idx = |name: &str| cases.iter().position(|c| c.name == name).unwrap();
     let ratio = |a: &str, b: &str| {

@@ -81,6 +81,12 @@ const NEAR_OPPOSITE: f32 = 0.0625;
 /// products may overflow where these fused ones did not).
 const LARGE_OUT: f32 = 1.267_650_6e30;
 
+// No `array::map` or other library closures over vectors in the loop: they are compiled
+// outside the token's target features, so each intrinsic inside became a call with its
+// operands on the stack (`perf` showed `_mm512_sub_ps` and `try_map` as the local scene's
+// hottest symbols, ≈ 40% of its time). Arrays of vectors are written out component by
+// component instead.
+
 /// Which power the loop inlines (a const parameter, so each loop is compiled for one).
 const POW_INTEGER: u8 = 0;
 const POW_INTEGER_WIDE: u8 = 1;
@@ -334,7 +340,11 @@ fn block<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool>(
     let mut v = [[isa.splat(ctx.v[0]); U], [isa.splat(ctx.v[1]); U], [isa.splat(ctx.v[2]); U]];
     if let Some(eye) = ctx.eye {
         for u in 0..U {
-            let d = [0, 1, 2].map(|c| isa.sub(isa.splat(eye[c]), r.p[c][u]));
+            let d = [
+                isa.sub(isa.splat(eye[0]), r.p[0][u]),
+                isa.sub(isa.splat(eye[1]), r.p[1][u]),
+                isa.sub(isa.splat(eye[2]), r.p[2][u]),
+            ];
             let d2 = dot3(isa, d, d);
             fine[u] &= ordinary_len2(isa, d2);
             let rv = rsqrt(isa, d2);
@@ -363,7 +373,7 @@ fn block<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool>(
             ndv[u] = isa.abs(ndv[u]);
         }
     }
-    let amb = [0, 1, 2].map(|c| [isa.splat(ctx.ambient[c]); U]);
+    let amb = [[isa.splat(ctx.ambient[0]); U], [isa.splat(ctx.ambient[1]); U], [isa.splat(ctx.ambient[2]); U]];
     // Without albedo the sums start from the ambient term and are the output.
     let mut diff = if A { [[zero; U]; 3] } else { amb };
     let mut spec = [[zero; U]; 3];
@@ -388,7 +398,11 @@ fn block<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool>(
         if lp.point {
             let mut l = [[zero; U]; 3];
             for u in 0..U {
-                let d = [0, 1, 2].map(|c| isa.sub(isa.splat(lp.l[c]), r.p[c][u]));
+                let d = [
+                    isa.sub(isa.splat(lp.l[0]), r.p[0][u]),
+                    isa.sub(isa.splat(lp.l[1]), r.p[1][u]),
+                    isa.sub(isa.splat(lp.l[2]), r.p[2][u]),
+                ];
                 let d2 = dot3(isa, d, d);
                 fine[u] &= ordinary_len2(isa, d2);
                 let rl = rsqrt(isa, d2);
@@ -427,7 +441,7 @@ fn block<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool>(
                     base[u] = if ctx.phong {
                         isa.fmsub(isa.mul(ndl[u], isa.splat(2.0)), ndv[u], dot3(isa, lu, v_at(u)))
                     } else {
-                        let s = [0, 1, 2].map(|c| isa.add(lu[c], v[c][u]));
+                        let s = [isa.add(lu[0], v[0][u]), isa.add(lu[1], v[1][u]), isa.add(lu[2], v[2][u])];
                         let s2 = dot3(isa, s, s);
                         fine[u] &= isa.bits(isa.ge(s2, isa.splat(NEAR_OPPOSITE)));
                         isa.mul(isa.mul(dot3(isa, [nx[u], ny[u], nz[u]], s), inv[u]), rsqrt(isa, s2))
@@ -446,7 +460,11 @@ fn block<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool>(
                             isa.fmsub(isa.mul(ndl[u], isa.splat(2.0)), ndv[u], lv)
                         }
                         (None, false) => {
-                            let s = [0, 1, 2].map(|c| isa.add(isa.splat(lp.l[c]), v[c][u]));
+                            let s = [
+                                isa.add(isa.splat(lp.l[0]), v[0][u]),
+                                isa.add(isa.splat(lp.l[1]), v[1][u]),
+                                isa.add(isa.splat(lp.l[2]), v[2][u]),
+                            ];
                             let s2 = dot3(isa, s, s);
                             fine[u] &= isa.bits(isa.ge(s2, isa.splat(NEAR_OPPOSITE)));
                             isa.mul(isa.mul(dot3(isa, [nx[u], ny[u], nz[u]], s), inv[u]), rsqrt(isa, s2))
