@@ -10,11 +10,16 @@
 //!   five tessellations;
 //! - `docs/img/batch-default-tile.csv` and `batch-default-stream.csv` (`batch-native-*` when
 //!   built with `-C target-cpu=native`): the batch path next to the naive Rust loop, the C
-//!   peer and the memory floor, as medians of ratios measured side by side in one run.
+//!   peer and the memory floor, as medians of ratios measured side by side in one run;
+//! - `docs/img/batch-default-local.csv`: the same for the local scene (one attenuated point
+//!   light at (1, 2, 3), eye at (0, 0, 4), positions on z = 0), against its own naive Rust
+//!   loop and C peer (`benches/c/peer.c local`);
+//! - `docs/img/tradeoff-batch.svg`: both batch tables as bars of the speed-up over the C peer.
 //!
 //! Options: `--quick` (fewer rounds and a sparser accuracy sweep), `--batch-only`,
-//! `--shading-only`, `--no-stream` (skip the 64 M-sample streaming run), `--redraw` (no
-//! measuring: redraw both charts from the committed CSVs). Progress goes to stderr.
+//! `--shading-only`, `--no-stream` (skip the 64 M-sample streaming run), `--no-local` (skip
+//! the local scene), `--redraw` (no measuring: redraw the charts from the committed CSVs).
+//! Progress goes to stderr.
 
 #[path = "../benches/common/scenario.rs"]
 mod scenario;
@@ -28,7 +33,7 @@ mod text;
 #[path = "common/charts.rs"]
 mod charts;
 
-use phong::batch::{Loop, Soa3, SoaRgbMut};
+use phong::batch::{Loop, Samples, Soa3, SoaRgbMut};
 use phong::power::{Kernel, PowerKernel, Precision, pow_slice};
 use phong::shading::{Scheme, Triangle};
 use phong::{Lighting, Rgb};
@@ -44,6 +49,7 @@ struct Opts {
     quick: bool,
     batch_only: bool,
     stream: bool,
+    local: bool,
 }
 
 fn machine() -> String {
@@ -268,7 +274,7 @@ fn batch_table(opts: &Opts) -> std::io::Result<()> {
         }));
         for (name, k) in tiers.iter().chain(&extra) {
             names.push(name.clone());
-            runs.push(batch_run(Loop::Auto, Lighting::new(AMBIENT, &one, VIEWER), *k, m, n, out, reps));
+            runs.push(batch_run(Loop::Auto, Lighting::new(AMBIENT, &one, VIEWER), *k, m, n, None, out, reps));
         }
         // The same tile on the other loops this machine can run: the hand-written AVX2 one
         // and the auto-vectorised one (what CPUs without AVX-512, resp. scenes with point
@@ -276,7 +282,16 @@ fn batch_table(opts: &Opts) -> std::io::Result<()> {
         for p in [Precision::Srgb8, Precision::F32Reference] {
             for (which, what) in [(Loop::Avx2, "AVX2 loop"), (Loop::Portable, "portable loop")] {
                 names.push(format!("batch {p:?}, {what}"));
-                runs.push(batch_run(which, Lighting::new(AMBIENT, &one, VIEWER), p.kernel(shininess), m, n, out, reps));
+                runs.push(batch_run(
+                    which,
+                    Lighting::new(AMBIENT, &one, VIEWER),
+                    p.kernel(shininess),
+                    m,
+                    n,
+                    None,
+                    out,
+                    reps,
+                ));
             }
         }
         for ls in &light_sets {
@@ -287,6 +302,7 @@ fn batch_table(opts: &Opts) -> std::io::Result<()> {
                 Precision::Srgb8.kernel(shininess),
                 m,
                 n,
+                None,
                 out,
                 reps,
             ));
@@ -297,21 +313,109 @@ fn batch_table(opts: &Opts) -> std::io::Result<()> {
         report(&names, &t, peer.is_some(), "tile")?;
     }
     drop(peer);
+    if opts.local {
+        local_table(opts)?;
+    }
+    draw_batch().map_err(|e| std::io::Error::other(e.to_string()))?;
     if opts.stream {
         stream_table(opts)?;
     }
     Ok(())
 }
 
+/// The local scene (issue 11's): one attenuated point light, a local eye, positions on the
+/// z = 0 plane; the naive Rust loop and the C peer normalise N, L, V and H per sample.
+fn local_table(opts: &Opts) -> std::io::Result<()> {
+    let shininess = 50.0;
+    let n = scenario::normals(TILE);
+    let p = scenario::positions(TILE);
+    let mut out = [vec![0.0; TILE], vec![0.0; TILE], vec![0.0; TILE]];
+    let m = scenario::material(shininess);
+    let lights = scenario::local_lights();
+    let scene = || Lighting::new(AMBIENT, &lights, scenario::LOCAL_VIEWER);
+    check_naive_local(&scene(), &m, &n, &p);
+    let reps = 200;
+    let mut peer = Peer::start_scene(TILE, shininess, "local");
+    let mut names: Vec<String> = vec!["naive Rust scalar (glam, powf)".into()];
+    if peer.is_some() {
+        names.push("C peer (gcc+libmvec)".into());
+    }
+    names.push("scalar Lighting::shade loop".into());
+    let mut runs: Vec<Box<dyn FnMut() -> Duration + '_>> = Vec::new();
+    {
+        let (n, p, m) = (&n, &p, &m);
+        let out = std::cell::RefCell::new(&mut out);
+        let out = &out;
+        runs.push(Box::new(move || {
+            timed(reps, || scenario::naive_local(black_box(n), black_box(p), &mut out.borrow_mut(), shininess))
+        }));
+        if let Some(peer) = peer.as_mut() {
+            runs.push(Box::new(move || peer.time(u64::from(reps))));
+        }
+        let scalar = scene();
+        runs.push(Box::new(move || {
+            timed(reps, || {
+                let mut o = out.borrow_mut();
+                for i in 0..TILE {
+                    let nn = glam::Vec3::new(n[0][i], n[1][i], n[2][i]).normalize();
+                    let pp = glam::Vec3::new(p[0][i], p[1][i], p[2][i]);
+                    let c: Rgb = scalar.shade(m, pp, nn);
+                    (o[0][i], o[1][i], o[2][i]) = (c.r, c.g, c.b);
+                }
+                black_box(&o);
+            })
+        }));
+        for pr in Precision::ALL {
+            names.push(format!("batch {pr:?} ({})", pr.kernel(shininess).name()));
+            runs.push(batch_run(Loop::Auto, scene(), pr.kernel(shininess), m, n, Some(p), out, reps));
+        }
+        for pr in [Precision::Srgb8, Precision::F32Reference] {
+            for (which, what) in [(Loop::Avx2, "AVX2 loop"), (Loop::Portable, "portable loop")] {
+                names.push(format!("batch {pr:?}, {what}"));
+                runs.push(batch_run(which, scene(), pr.kernel(shininess), m, n, Some(p), out, reps));
+            }
+        }
+        eprintln!(
+            "local table: 4096-sample tile, 1 point light (1, 2, 3) att. (1, 0.1, 0.01), eye (0, 0, 4), Blinn-Phong, n = 50..."
+        );
+        let t = rounds(&names, &mut runs, TILE * reps as usize, if opts.quick { 7 } else { 21 });
+        drop(runs);
+        report(&names, &t, peer.is_some(), "local")?;
+    }
+    Ok(())
+}
+
+/// The naive local loop must be the scene the crate shades: it is compared once with
+/// `Lighting::shade` (the same formula; `f32::powf` and the crate's normalisation differ by
+/// rounding only), so a wrong baseline cannot make the table.
+fn check_naive_local(scene: &Lighting<'_>, m: &phong::Material, n: &[Vec<f32>; 3], p: &[Vec<f32>; 3]) {
+    let mut naive = [vec![0.0; TILE], vec![0.0; TILE], vec![0.0; TILE]];
+    scenario::naive_local(n, p, &mut naive, m.shininess());
+    let mut worst = 0.0f32;
+    for i in 0..TILE {
+        let nn = glam::Vec3::new(n[0][i], n[1][i], n[2][i]).normalize();
+        let c = scene.shade(m, glam::Vec3::new(p[0][i], p[1][i], p[2][i]), nn);
+        for (a, b) in [c.r, c.g, c.b].into_iter().zip([naive[0][i], naive[1][i], naive[2][i]]) {
+            worst = worst.max((a - b).abs());
+        }
+    }
+    assert!(worst < 1e-5, "naive local loop differs from Lighting::shade by {worst}");
+    eprintln!("naive local loop matches Lighting::shade within {worst:.1e}");
+}
+
 type Out<'a> = std::cell::RefCell<&'a mut [Vec<f32>; 3]>;
 
-/// One timed candidate: `reps` batch calls over the tile.
+/// One timed candidate: `reps` batch calls over the tile (with positions `p` when the scene
+/// reads them). Always through `shade_on` with the run-time `Kernel`, as in every earlier
+/// version of this table, so old and new binaries time the same call.
+#[allow(clippy::too_many_arguments, reason = "one timed case: its scene, kernel, loop and buffers")]
 fn batch_run<'a>(
     which: Loop,
     scene: Lighting<'a>,
     k: Kernel,
     m: &'a phong::Material,
     n: &'a [Vec<f32>; 3],
+    p: Option<&'a [Vec<f32>; 3]>,
     out: &'a Out<'a>,
     reps: u32,
 ) -> Box<dyn FnMut() -> Duration + 'a> {
@@ -319,15 +423,11 @@ fn batch_run<'a>(
         timed(reps, || {
             let mut o = out.borrow_mut();
             let [r, g, b] = &mut **o;
-            phong::batch::shade_on(
-                which,
-                &scene,
-                m,
-                &k,
-                Soa3 { x: &n[0], y: &n[1], z: &n[2] }.into(),
-                SoaRgbMut { r, g, b },
-            )
-            .unwrap();
+            let mut s = Samples::new(Soa3 { x: &n[0], y: &n[1], z: &n[2] });
+            if let Some(p) = p {
+                s = s.with_positions(Soa3 { x: &p[0], y: &p[1], z: &p[2] });
+            }
+            phong::batch::shade_on(which, &scene, m, &k, black_box(s), SoaRgbMut { r, g, b }).unwrap();
             black_box(&o);
         })
     })
@@ -339,12 +439,19 @@ fn report(names: &[String], t: &[Vec<f64>], have_peer: bool, what: &str) -> std:
     let ratio_med = |a: &[f64], b: &[f64]| median(&a.iter().zip(b).map(|(x, y)| x / y).collect::<Vec<_>>());
     let mut csv = String::from("case,ns_per_sample,speedup_vs_naive_rust,speedup_vs_c_peer\n");
     println!("\n{what}: {} | {} | C peer: {} {}", machine(), rustc(), Peer::compiler(), scenario::PEER_FLAGS.join(" "));
-    println!("| case | ns/sample (median) | × naive Rust | × C peer |\n|---|---:|---:|---:|");
+    println!(
+        "| case | ns/sample (median) | × naive Rust | × C peer | × C peer, per-round min–max |\n|---|---:|---:|---:|---:|"
+    );
     for (i, name) in names.iter().enumerate() {
         let ns = median(&t[i]);
         let vs_naive = ratio_med(naive, &t[i]);
         let vs_peer = peer.map_or(f64::NAN, |p| ratio_med(p, &t[i]));
-        println!("| {name} | {ns:.3} | {vs_naive:.2} | {vs_peer:.2} |");
+        let spread = peer.map_or_else(String::new, |p| {
+            let r: Vec<f64> = p.iter().zip(&t[i]).map(|(x, y)| x / y).collect();
+            let (lo, hi) = (r.iter().copied().fold(f64::INFINITY, f64::min), r.iter().copied().fold(0.0, f64::max));
+            format!("{lo:.2}–{hi:.2}")
+        });
+        println!("| {name} | {ns:.3} | {vs_naive:.2} | {vs_peer:.2} | {spread} |");
         writeln!(csv, "{name},{ns:.4},{vs_naive:.3},{vs_peer:.3}").unwrap();
     }
     let file =
@@ -506,12 +613,30 @@ fn draw_shading(points: &[(String, usize, f64, f64)]) -> Result<(), Box<dyn std:
     charts::shading("docs/img/tradeoff-shading.svg", &title, points, 0.5 / 255.0)
 }
 
-/// `--redraw`: both charts again from the committed CSVs, without measuring.
+/// The batch chart, `docs/img/tradeoff-batch.svg`, from this build's batch CSVs (the tile,
+/// and the local scene when its CSV exists).
+fn draw_batch() -> Result<(), Box<dyn std::error::Error>> {
+    let build = if cfg!(target_feature = "avx512f") { "native" } else { "default" };
+    let mut panels = Vec::new();
+    let tile = charts::read_batch(&format!("docs/img/batch-{build}-tile.csv"))?;
+    panels.push(("uniform: 1 sun, infinite eye (4096-sample tile, n = 50)".to_owned(), tile, Vec::new()));
+    if let Ok(local) = charts::read_batch(&format!("docs/img/batch-{build}-local.csv")) {
+        let targets = vec![("F32Reference".to_owned(), 2.0), ("Srgb8".to_owned(), 3.0)];
+        panels.push(("local: 1 point light, local eye (same tile)".to_owned(), local, targets));
+    }
+    let title = format!("Batch path against the C peer (gcc -O3 -ffast-math -march=native, libmvec) — {}", machine());
+    charts::batch("docs/img/tradeoff-batch.svg", &title, &panels)?;
+    eprintln!("wrote docs/img/tradeoff-batch.svg");
+    Ok(())
+}
+
+/// `--redraw`: the charts again from the committed CSVs, without measuring.
 fn redraw() -> std::io::Result<()> {
     let other = |e: Box<dyn std::error::Error>| std::io::Error::other(e.to_string());
     draw_kernels(&charts::read_kernels("docs/img/tradeoff-kernels.csv")?).map_err(other)?;
     draw_shading(&charts::read_shading("docs/img/tradeoff-shading.csv")?).map_err(other)?;
-    eprintln!("redrew docs/img/tradeoff-kernels.svg and tradeoff-shading.svg from their CSVs");
+    draw_batch().map_err(other)?;
+    eprintln!("redrew docs/img/tradeoff-kernels.svg, tradeoff-shading.svg and tradeoff-batch.svg from their CSVs");
     Ok(())
 }
 
@@ -522,6 +647,7 @@ fn main() -> std::io::Result<()> {
         quick: args.iter().any(|a| a == "--quick"),
         batch_only: args.iter().any(|a| a == "--batch-only"),
         stream: !args.iter().any(|a| a == "--no-stream"),
+        local: !args.iter().any(|a| a == "--no-local"),
     };
     if args.iter().any(|a| a == "--redraw") {
         return redraw();

@@ -4,6 +4,10 @@
 //! Scenario (the issue's): one directional light toward (1, 1, 1), infinite viewer on +z,
 //! Blinn-Phong, unnormalised normals `N = (u, v, 1)` on a 64 × 64 grid of `u, v ∈ [−1, 1]`,
 //! a 4096-sample tile.
+//!
+//! The "local" scene (issue 11's): the same tile and material, one point light at (1, 2, 3)
+//! with attenuation (1, 0.1, 0.01), a local eye at (0, 0, 4), positions `(u, v, 0)` on the
+//! z = 0 plane.
 
 #![allow(dead_code, reason = "each bench or example uses part of the shared scenario")]
 
@@ -74,6 +78,52 @@ pub(crate) fn naive_scalar(n: &[Vec<f32>; 3], out: &mut [Vec<f32>; 3], shininess
     }
 }
 
+/// The local scene's point light position.
+pub(crate) const LOCAL_LIGHT: Vec3 = Vec3::new(1.0, 2.0, 3.0);
+/// The local scene's attenuation `(kc, kl, kq)`: `1/(kc + kl·d + kq·d²)`.
+pub(crate) const LOCAL_ATTENUATION: [f32; 3] = [1.0, 0.1, 0.01];
+/// The local scene's eye.
+pub(crate) const LOCAL_EYE: Vec3 = Vec3::new(0.0, 0.0, 4.0);
+
+/// The local scene's light (white, attenuated).
+pub(crate) fn local_lights() -> Vec<Light> {
+    let [c, l, q] = LOCAL_ATTENUATION;
+    vec![Light::point(LOCAL_LIGHT, Rgb::WHITE).with_attenuation(c, l, q).unwrap()]
+}
+
+/// The local scene's viewer.
+pub(crate) const LOCAL_VIEWER: Viewer = Viewer::Local(LOCAL_EYE);
+
+/// Positions `(u, v, 0)` for `count` samples, the tile repeated (same formula as the C peer).
+pub(crate) fn positions(count: usize) -> [Vec<f32>; 3] {
+    let [x, y, mut z] = normals(count);
+    z.fill(0.0);
+    [x, y, z]
+}
+
+/// The local scene as a user would write it without this crate: a scalar glam loop that
+/// normalises `N`, `L`, `V` and `H` per sample, attenuates and calls `f32::powf`.
+pub(crate) fn naive_local(n: &[Vec<f32>; 3], p: &[Vec<f32>; 3], out: &mut [Vec<f32>; 3], shininess: f32) {
+    let (amb, kd, ks) = (0.02_f32, [0.8_f32, 0.1, 0.1], 0.5_f32);
+    let [kc, kl, kq] = LOCAL_ATTENUATION;
+    let [r, g, b] = out;
+    for i in 0..n[0].len() {
+        let nn = Vec3::new(n[0][i], n[1][i], n[2][i]).normalize();
+        let pp = Vec3::new(p[0][i], p[1][i], p[2][i]);
+        let to_light = LOCAL_LIGHT - pp;
+        let dist = to_light.length();
+        let l = to_light / dist;
+        let f = 1.0 / (kc + kl * dist + kq * dist * dist);
+        let v = (LOCAL_EYE - pp).normalize();
+        let h = (l + v).normalize();
+        let ndl = nn.dot(l);
+        let (d, s) = if ndl > 0.0 { (ndl, nn.dot(h).clamp(0.0, 1.0).powf(shininess)) } else { (0.0, 0.0) };
+        r[i] = amb + f * (kd[0] * d + ks * s);
+        g[i] = amb + f * (kd[1] * d + ks * s);
+        b[i] = amb + f * (kd[2] * d + ks * s);
+    }
+}
+
 /// The memory floor: read three floats and write three per sample, no arithmetic.
 pub(crate) fn stream_floor(n: &[Vec<f32>; 3], out: &mut [Vec<f32>; 3]) {
     for c in 0..3 {
@@ -95,8 +145,14 @@ pub(crate) struct Peer {
 
 impl Peer {
     /// Compiles `benches/c/peer.c` with `$CC` (default `cc`) and [`PEER_FLAGS`], and starts it
-    /// for `samples` samples of exponent `n`. `None` (with a message) if no C compiler works.
+    /// for `samples` samples of exponent `n` in the uniform scene. `None` (with a message) if
+    /// no C compiler works.
     pub(crate) fn start(samples: usize, n: f32) -> Option<Peer> {
+        Peer::start_scene(samples, n, "uniform")
+    }
+
+    /// As [`Peer::start`], for `scene` `"uniform"` or `"local"` (the local scene above).
+    pub(crate) fn start_scene(samples: usize, n: f32, scene: &str) -> Option<Peer> {
         let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
         let target = std::env::var_os("CARGO_TARGET_DIR").map_or_else(|| root.join("target"), PathBuf::from);
         let exe = target.join("phong-c-peer");
@@ -113,7 +169,7 @@ impl Peer {
             return None;
         }
         let mut child = Command::new(&exe)
-            .args([samples.to_string(), n.to_string(), TILE.to_string()])
+            .args([samples.to_string(), n.to_string(), TILE.to_string(), scene.to_owned()])
             .stdin(Stdio::piped())
             .stdout(Stdio::piped())
             .spawn()

@@ -358,3 +358,131 @@ pub fn read_shading(path: &str) -> std::io::Result<Vec<ShadingPoint>> {
         })
         .collect()
 }
+
+/// One row of `batch-*-tile.csv` / `batch-*-local.csv`: case, ns per sample, speed-up over
+/// the naive Rust loop, speed-up over the C peer (NaN without a C compiler).
+pub type BatchPoint = (String, f64, f64, f64);
+/// One panel of the batch chart: caption, rows, targets (name, speed-up over the C peer).
+pub type BatchPanel = (String, Vec<BatchPoint>, Vec<(String, f64)>);
+
+/// Reads a batch table's CSV (header `case,ns_per_sample,speedup_vs_naive_rust,speedup_vs_c_peer`;
+/// case names may hold commas, so the three numbers are read from the right).
+pub fn read_batch(path: &str) -> std::io::Result<Vec<BatchPoint>> {
+    let text = std::fs::read_to_string(path)?;
+    let bad = |l: &str| std::io::Error::other(format!("{path}: bad row {l:?}"));
+    text.lines()
+        .skip(1)
+        .filter(|l| !l.is_empty())
+        .map(|l| {
+            let f: Vec<&str> = l.rsplitn(4, ',').collect();
+            match (
+                f.get(3),
+                f.get(2).and_then(|s| s.parse().ok()),
+                f.get(1).and_then(|s| s.parse().ok()),
+                f.first().and_then(|s| s.parse().ok()),
+            ) {
+                (Some(c), Some(ns), Some(naive), Some(peer)) => Ok(((*c).to_owned(), ns, naive, peer)),
+                _ => Err(bad(l)),
+            }
+        })
+        .collect()
+}
+
+/// The colour of a batch case: baselines grey, the run-time loop blue, the forced AVX2 loop
+/// orange, the portable loop green, several lights purple, other kernels light blue.
+fn batch_color(case: &str) -> RGBColor {
+    if !case.starts_with("batch") {
+        COLORS[7]
+    } else if case.contains("AVX2") {
+        COLORS[1]
+    } else if case.contains("portable") {
+        COLORS[2]
+    } else if case.contains("lights") {
+        COLORS[4]
+    } else if case.contains("kernel") {
+        COLORS[9]
+    } else {
+        COLORS[0]
+    }
+}
+
+/// Writes the batch chart: one panel per scene, a horizontal bar per case of its speed-up
+/// over the C peer (log axis; 1 is the C peer), labelled with ns per sample and the ratio,
+/// and each panel's targets (name, speed-up) as dashed lines named in its caption.
+pub fn batch(path: &str, title: &str, panels: &[BatchPanel]) -> Result<(), Box<dyn std::error::Error>> {
+    let rows = panels.iter().map(|p| p.1.len()).max().unwrap_or(1).max(1);
+    let height = 110 + 26 * rows as u32;
+    let root = SVGBackend::new(path, (1400, height)).into_drawing_area();
+    root.fill(&WHITE)?;
+    let root = root.titled(title, ("sans-serif", 16))?;
+    let areas = root.split_evenly((1, panels.len().max(1)));
+    for ((caption, points, targets), area) in panels.iter().zip(&areas) {
+        let caption = if targets.is_empty() {
+            caption.clone()
+        } else {
+            let t: Vec<String> = targets.iter().map(|(name, x)| format!("{name} {x}×")).collect();
+            format!("{caption}; dashed: targets, {}", t.join(", "))
+        };
+        let ratios: Vec<f64> = points.iter().map(|p| p.3).filter(|r| r.is_finite() && *r > 0.0).collect();
+        if ratios.is_empty() {
+            continue;
+        }
+        let xmin = ratios.iter().copied().fold(f64::INFINITY, f64::min).min(0.5) / 1.3;
+        let xmax = ratios.iter().copied().fold(0.0, f64::max).max(4.0) * 6.0;
+        let (xb, xl) = log_ticks(xmin, xmax);
+        let n = points.len();
+        let names: Vec<String> = points.iter().map(|p| p.0.trim_start_matches("batch ").to_owned()).collect();
+        let mut chart = ChartBuilder::on(area)
+            .caption(&caption, ("sans-serif", 14))
+            .margin(10)
+            .x_label_area_size(40)
+            .y_label_area_size(250)
+            .build_cartesian_2d(
+                (xmin..xmax).log_scale().with_key_points(xb).with_light_points(xl),
+                -0.5f64..(n as f64 - 0.5),
+            )?;
+        chart
+            .configure_mesh()
+            .x_desc("speed-up over the C peer (median of per-round ratios; 1 = the C peer)")
+            .x_label_formatter(&|v| tick_label(*v))
+            .y_labels(n)
+            .y_label_formatter(&|v| {
+                let i = v.round();
+                if (v - i).abs() > 1e-6 || i < 0.0 || i as usize >= n {
+                    String::new()
+                } else {
+                    names[n - 1 - i as usize].clone()
+                }
+            })
+            .disable_y_mesh()
+            .label_style(("sans-serif", 12))
+            .axis_desc_style(("sans-serif", 13))
+            .light_line_style(BLACK.mix(0.06))
+            .bold_line_style(BLACK.mix(0.18))
+            .draw()?;
+        for (i, p) in points.iter().enumerate() {
+            if !(p.3.is_finite() && p.3 > 0.0) {
+                continue;
+            }
+            let y = (n - 1 - i) as f64;
+            let color = batch_color(&p.0);
+            chart.draw_series(std::iter::once(Rectangle::new([(xmin, y - 0.36), (p.3, y + 0.36)], color.filled())))?;
+            let font = ("sans-serif", 11).into_font().color(&BLACK).pos(Pos::new(HPos::Left, VPos::Center));
+            chart.draw_series(std::iter::once(Text::new(
+                format!("{:.2}× ({:.2} ns; {:.1}× naive)", p.3, p.1, p.2),
+                (p.3 * 1.04, y),
+                font,
+            )))?;
+        }
+        let tcol = RGBColor(90, 90, 90);
+        chart.draw_series(std::iter::once(PathElement::new(
+            vec![(1.0, -0.5), (1.0, n as f64 - 0.5)],
+            BLACK.stroke_width(1),
+        )))?;
+        for (_, x) in targets {
+            chart.draw_series(DashedLineSeries::new([(*x, -0.5), (*x, n as f64 - 0.5)], 6, 4, tcol.stroke_width(2)))?;
+        }
+    }
+    root.present()?;
+    Ok(())
+}
