@@ -378,7 +378,9 @@ fn local_table(opts: &Opts) -> std::io::Result<()> {
         eprintln!(
             "local table: 4096-sample tile, 1 point light (1, 2, 3) att. (1, 0.1, 0.01), eye (0, 0, 4), Blinn-Phong, n = 50..."
         );
-        let t = rounds(&names, &mut runs, TILE * reps as usize, if opts.quick { 7 } else { 21 });
+        // More rounds than the tile's (each is shorter): the loaded development machine
+        // needs them for a stable median.
+        let t = rounds(&names, &mut runs, TILE * reps as usize, if opts.quick { 11 } else { 41 });
         drop(runs);
         report(&names, &t, peer.is_some(), "local")?;
     }
@@ -427,7 +429,7 @@ fn batch_run<'a>(
             if let Some(p) = p {
                 s = s.with_positions(Soa3 { x: &p[0], y: &p[1], z: &p[2] });
             }
-            phong::batch::shade_on(which, &scene, m, &k, black_box(s), SoaRgbMut { r, g, b }).unwrap();
+            phong::batch::shade_on(which, &scene, m, &k, s, SoaRgbMut { r, g, b }).unwrap();
             black_box(&o);
         })
     })
