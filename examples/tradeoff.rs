@@ -13,7 +13,8 @@
 //!   peer and the memory floor, as medians of ratios measured side by side in one run;
 //! - `docs/img/batch-default-local.csv`: the same for the local scene (one attenuated point
 //!   light at (1, 2, 3), eye at (0, 0, 4), positions on z = 0), against its own naive Rust
-//!   loop and C peer (`benches/c/peer.c local`);
+//!   loop and C peer (`benches/c/peer.c local`); each of its 31 interleaved rounds keeps the
+//!   best of 4 windows of 50 passes per candidate, which a loaded machine needs;
 //! - `docs/img/tradeoff-batch.svg`: both batch tables as bars of the speed-up over the C peer.
 //!
 //! Options: `--quick` (fewer rounds and a sparser accuracy sweep), `--batch-only`,
@@ -274,7 +275,7 @@ fn batch_table(opts: &Opts) -> std::io::Result<()> {
         }));
         for (name, k) in tiers.iter().chain(&extra) {
             names.push(name.clone());
-            runs.push(batch_run(Loop::Auto, Lighting::new(AMBIENT, &one, VIEWER), *k, m, n, None, out, reps));
+            runs.push(batch_run(Loop::Auto, Lighting::new(AMBIENT, &one, VIEWER), *k, m, n, None, false, out, reps));
         }
         // The same tile on the other loops this machine can run: the hand-written AVX2 one
         // and the auto-vectorised one (what CPUs without AVX-512, resp. scenes with point
@@ -289,6 +290,7 @@ fn batch_table(opts: &Opts) -> std::io::Result<()> {
                     m,
                     n,
                     None,
+                    false,
                     out,
                     reps,
                 ));
@@ -303,9 +305,28 @@ fn batch_table(opts: &Opts) -> std::io::Result<()> {
                 m,
                 n,
                 None,
+                false,
                 out,
                 reps,
             ));
+        }
+        // The same tiers through the kernel's own type (what `shade_at` runs); rows the
+        // tables of earlier versions did not have.
+        for p in [Precision::Srgb8, Precision::F32Reference] {
+            for (which, what) in [(Loop::Auto, ""), (Loop::Avx2, ", AVX2 loop")] {
+                names.push(format!("batch {p:?}{what}, concrete kernel type"));
+                runs.push(batch_run(
+                    which,
+                    Lighting::new(AMBIENT, &one, VIEWER),
+                    p.kernel(shininess),
+                    m,
+                    n,
+                    None,
+                    true,
+                    out,
+                    reps,
+                ));
+            }
         }
         eprintln!("batch table: 4096-sample tile, 1 directional light, infinite viewer, Blinn-Phong, n = 50...");
         let t = rounds(&names, &mut runs, TILE * reps as usize, if opts.quick { 7 } else { 21 });
@@ -334,7 +355,8 @@ fn local_table(opts: &Opts) -> std::io::Result<()> {
     let lights = scenario::local_lights();
     let scene = || Lighting::new(AMBIENT, &lights, scenario::LOCAL_VIEWER);
     check_naive_local(&scene(), &m, &n, &p);
-    let reps = 200;
+    const BEST: usize = 4;
+    let reps = 50;
     let mut peer = Peer::start_scene(TILE, shininess, "local");
     let mut names: Vec<String> = vec!["naive Rust scalar (glam, powf)".into()];
     if peer.is_some() {
@@ -367,20 +389,33 @@ fn local_table(opts: &Opts) -> std::io::Result<()> {
         }));
         for pr in Precision::ALL {
             names.push(format!("batch {pr:?} ({})", pr.kernel(shininess).name()));
-            runs.push(batch_run(Loop::Auto, scene(), pr.kernel(shininess), m, n, Some(p), out, reps));
+            runs.push(batch_run(Loop::Auto, scene(), pr.kernel(shininess), m, n, Some(p), false, out, reps));
         }
         for pr in [Precision::Srgb8, Precision::F32Reference] {
             for (which, what) in [(Loop::Avx2, "AVX2 loop"), (Loop::Portable, "portable loop")] {
                 names.push(format!("batch {pr:?}, {what}"));
-                runs.push(batch_run(which, scene(), pr.kernel(shininess), m, n, Some(p), out, reps));
+                runs.push(batch_run(which, scene(), pr.kernel(shininess), m, n, Some(p), false, out, reps));
+            }
+        }
+        for pr in [Precision::Srgb8, Precision::F32Reference] {
+            for (which, what) in [(Loop::Auto, ""), (Loop::Avx2, ", AVX2 loop")] {
+                names.push(format!("batch {pr:?}{what}, concrete kernel type"));
+                runs.push(batch_run(which, scene(), pr.kernel(shininess), m, n, Some(p), true, out, reps));
             }
         }
         eprintln!(
             "local table: 4096-sample tile, 1 point light (1, 2, 3) att. (1, 0.1, 0.01), eye (0, 0, 4), Blinn-Phong, n = 50..."
         );
-        // More rounds than the tile's (each is shorter): the loaded development machine
-        // needs them for a stable median.
-        let t = rounds(&names, &mut runs, TILE * reps as usize, if opts.quick { 11 } else { 41 });
+        // On a loaded machine a candidate's window is often cut by another process: each
+        // round keeps the best of BEST windows of `reps` passes (preemption only adds time),
+        // and there are more rounds than the tile table's.
+        let mut runs: Vec<Box<dyn FnMut() -> Duration + '_>> = runs
+            .into_iter()
+            .map(|mut f| -> Box<dyn FnMut() -> Duration + '_> {
+                Box::new(move || (0..BEST).map(|_| f()).min().unwrap_or_default())
+            })
+            .collect();
+        let t = rounds(&names, &mut runs, TILE * reps as usize, if opts.quick { 11 } else { 31 });
         drop(runs);
         report(&names, &t, peer.is_some(), "local")?;
     }
@@ -408,8 +443,9 @@ fn check_naive_local(scene: &Lighting<'_>, m: &phong::Material, n: &[Vec<f32>; 3
 type Out<'a> = std::cell::RefCell<&'a mut [Vec<f32>; 3]>;
 
 /// One timed candidate: `reps` batch calls over the tile (with positions `p` when the scene
-/// reads them). Always through `shade_on` with the run-time `Kernel`, as in every earlier
-/// version of this table, so old and new binaries time the same call.
+/// reads them). Through `shade_on` with the run-time `Kernel`, as in every earlier version of
+/// this table (so old and new binaries time the same call), or with `concrete` with the
+/// kernel's own type, as `batch::shade_at` and `shade_kernel` call it.
 #[allow(clippy::too_many_arguments, reason = "one timed case: its scene, kernel, loop and buffers")]
 fn batch_run<'a>(
     which: Loop,
@@ -418,6 +454,7 @@ fn batch_run<'a>(
     m: &'a phong::Material,
     n: &'a [Vec<f32>; 3],
     p: Option<&'a [Vec<f32>; 3]>,
+    concrete: bool,
     out: &'a Out<'a>,
     reps: u32,
 ) -> Box<dyn FnMut() -> Duration + 'a> {
@@ -429,7 +466,13 @@ fn batch_run<'a>(
             if let Some(p) = p {
                 s = s.with_positions(Soa3 { x: &p[0], y: &p[1], z: &p[2] });
             }
-            phong::batch::shade_on(which, &scene, m, &k, s, SoaRgbMut { r, g, b }).unwrap();
+            let o3 = SoaRgbMut { r, g, b };
+            match (concrete, &k) {
+                (true, Kernel::Integer(k)) => phong::batch::shade_on(which, &scene, m, k, s, o3),
+                (true, Kernel::IntegerWide(k)) => phong::batch::shade_on(which, &scene, m, k, s, o3),
+                _ => phong::batch::shade_on(which, &scene, m, &k, s, o3),
+            }
+            .unwrap();
             black_box(&o);
         })
     })
