@@ -8,7 +8,10 @@ and in this tree, runs the two binaries alternately (old, new, old, new, ...) wi
 `--quick`, 7 rounds, with --quick), and prints one Markdown table: per case, the median ns/sample of each binary over
 the runs with its min-max, the median of the per-pair ratios new/old (pair k = the k-th old
 run and the k-th new run, a minute apart at most), and each binary's speed-up over the C peer
-(measured inside each run, so it cancels most of the machine's load).
+(measured inside each run, so it cancels most of the machine's load), and the ratio of
+the two binaries' fastest runs. On a loaded machine the fastest run is the one to read: a
+timing window that the scheduler interrupts gains a whole time slice (several ms, so the
+cheap cases jump from ≈ 1 to ≈ 6 ns per sample), which only ever adds time.
 
     python3 benches/tradeoff_old_new.py                    # builds both, 7 pairs
     python3 benches/tradeoff_old_new.py --pairs 7 --old-bin /path/to/old/tradeoff
@@ -122,7 +125,7 @@ def main() -> None:
     )
     print(
         "| case | old ns/sample, median (min–max) | new ns/sample | new / old, median of pairs (min–max) "
-        "| × C peer, old | × C peer, new |\n|---|---:|---:|---:|---:|---:|"
+        "| new / old, fastest runs | × C peer, old | × C peer, new |\n|---|---:|---:|---:|---:|---:|---:|"
     )
     for c in cases:
         o = [r[c] for r in results["old"] if c in r]
@@ -130,11 +133,12 @@ def main() -> None:
         if o and n:
             ratios = [b[0] / a[0] for a, b in zip(o, n)]
             ratio = f"{statistics.median(ratios):.2f} ({min(ratios):.2f}–{max(ratios):.2f})"
+            fastest = f"{min(x[0] for x in n) / min(x[0] for x in o):.2f}"
         else:
-            ratio = "—"
+            ratio, fastest = "—", "—"
         cell = lambda v, i: spread([x[i] for x in v]) if v else "—"
         peer = lambda v: f"{statistics.median([x[1] for x in v]):.2f}" if v else "—"
-        print(f"| {c} | {cell(o, 0)} | {cell(n, 0)} | {ratio} | {peer(o)} | {peer(n)} |")
+        print(f"| {c} | {cell(o, 0)} | {cell(n, 0)} | {ratio} | {fastest} | {peer(o)} | {peer(n)} |")
 
 
 if __name__ == "__main__":
