@@ -389,7 +389,8 @@ pub fn read_batch(path: &str) -> std::io::Result<Vec<BatchPoint>> {
 }
 
 /// The colour of a batch case: baselines grey, the run-time loop blue, the forced AVX2 loop
-/// orange, the portable loop green, several lights purple, other kernels light blue.
+/// orange, the portable loop green, several lights purple, the kernels outside the tiers
+/// light blue.
 fn batch_color(case: &str) -> RGBColor {
     if !case.starts_with("batch") {
         COLORS[7]
@@ -399,7 +400,7 @@ fn batch_color(case: &str) -> RGBColor {
         COLORS[2]
     } else if case.contains("lights") {
         COLORS[4]
-    } else if case.contains("kernel") {
+    } else if case.starts_with("batch kernel") {
         COLORS[9]
     } else {
         COLORS[0]
