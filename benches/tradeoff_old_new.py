@@ -44,6 +44,10 @@ def build_old(commit: str) -> pathlib.Path:
         src.mkdir(parents=True)
         archive = subprocess.run(["git", "-C", str(ROOT), "archive", commit], check=True, capture_output=True).stdout
         subprocess.run(["tar", "-x", "-C", str(src)], input=archive, check=True)
+        # git archive stamps files with the commit's time, which may be older than an earlier
+        # build in the same target dir: stamp them now so cargo rebuilds the crate.
+        for f in src.rglob("*"):
+            os.utime(f)
         stamp.write_text(commit + "\n")
     env = dict(os.environ, CARGO_TARGET_DIR=str(base / "target"))
     subprocess.run(["cargo", "build", "--release", "--example", "tradeoff"], cwd=src, env=env, check=True)
