@@ -358,6 +358,9 @@ fn local_table(opts: &Opts) -> std::io::Result<()> {
     const BEST: usize = 4;
     let reps = 50;
     let mut peer = Peer::start_scene(TILE, shininess, "local");
+    if let Some(peer) = peer.as_mut() {
+        check_peer(&scene(), &m, &n, &p, &peer.outputs(TILE));
+    }
     let mut names: Vec<String> = vec!["naive Rust scalar (glam, powf)".into()];
     if peer.is_some() {
         names.push("C peer (gcc+libmvec)".into());
@@ -438,6 +441,22 @@ fn check_naive_local(scene: &Lighting<'_>, m: &phong::Material, n: &[Vec<f32>; 3
     }
     assert!(worst < 1e-5, "naive local loop differs from Lighting::shade by {worst}");
     eprintln!("naive local loop matches Lighting::shade within {worst:.1e}");
+}
+
+/// The C peer must shade the scene the crate shades: its outputs are compared once with
+/// `Lighting::shade` (gcc's `-ffast-math` reciprocal square roots and libmvec's `powf` differ
+/// from the crate's by a few ulp of the inputs, raised to the 50th power at most).
+fn check_peer(scene: &Lighting<'_>, m: &phong::Material, n: &[Vec<f32>; 3], p: &[Vec<f32>; 3], peer: &[[f32; 3]]) {
+    let mut worst = 0.0f32;
+    for (i, c_out) in peer.iter().enumerate() {
+        let nn = glam::Vec3::new(n[0][i], n[1][i], n[2][i]).normalize();
+        let c = scene.shade(m, glam::Vec3::new(p[0][i], p[1][i], p[2][i]), nn);
+        for (a, b) in [c.r, c.g, c.b].into_iter().zip(*c_out) {
+            worst = worst.max((a - b).abs());
+        }
+    }
+    assert!(worst < 1e-4, "the local C peer differs from Lighting::shade by {worst}");
+    eprintln!("local C peer matches Lighting::shade within {worst:.1e}");
 }
 
 type Out<'a> = std::cell::RefCell<&'a mut [Vec<f32>; 3]>;

@@ -14,7 +14,8 @@
  *
  * Protocol (so criterion can time it with iter_custom): argv = samples, exponent, tile
  * [, scene]; then for every line "reps" on stdin it shades all samples reps times and
- * prints the elapsed nanoseconds of that work alone on stdout. The normals and positions
+ * prints the elapsed nanoseconds of that work alone on stdout; for a line "check" it shades
+ * them once and prints one line "r g b" per sample. The normals and positions
  * follow the same formula as the Rust benches: sample i uses tile position t = i % tile,
  * u = (t % 64)/63·2 − 1, v = (t / 64 % 64)/63·2 − 1, N = (u, v, 1), p = (u, v, 0).
  */
@@ -114,6 +115,17 @@ int main(int argc, char **argv) {
     char line[64];
     double sink = 0.0;
     while (fgets(line, sizeof line, stdin)) {
+        if (line[0] == 'c') {
+            /* "check": one pass, then every sample's r g b, so the caller can compare the
+             * peer with the crate's reference before timing it. */
+            if (local)
+                shade_local(count, nx, ny, nz, px, py, pz, r, g, b, light, att, eye, shininess, amb, kd, ks);
+            else
+                shade(count, nx, ny, nz, r, g, b, l, h, shininess, amb, kd, ks);
+            for (size_t i = 0; i < count; i++) printf("%.9g %.9g %.9g\n", r[i], g[i], b[i]);
+            fflush(stdout);
+            continue;
+        }
         unsigned long long reps = strtoull(line, NULL, 10);
         struct timespec t0, t1;
         clock_gettime(CLOCK_MONOTONIC, &t0);

@@ -188,6 +188,21 @@ impl Peer {
         Duration::from_nanos(line.trim().parse().unwrap())
     }
 
+    /// One pass of the peer over its `samples` samples, and every sample's RGB (to compare
+    /// the peer with the crate's reference before timing it).
+    pub(crate) fn outputs(&mut self, samples: usize) -> Vec<[f32; 3]> {
+        writeln!(self.stdin, "check").unwrap();
+        self.stdin.flush().unwrap();
+        (0..samples)
+            .map(|_| {
+                let mut line = String::new();
+                self.stdout.read_line(&mut line).unwrap();
+                let v: Vec<f32> = line.split_whitespace().map(|x| x.parse().unwrap()).collect();
+                [v[0], v[1], v[2]]
+            })
+            .collect()
+    }
+
     /// The compiler's version line, for tables.
     pub(crate) fn compiler() -> String {
         let cc = std::env::var("CC").unwrap_or_else(|_| "cc".into());
