@@ -57,6 +57,7 @@
 mod isa;
 #[cfg(feature = "rayon")]
 mod par;
+mod prepared;
 mod rare;
 mod registers;
 mod scene;
@@ -66,6 +67,9 @@ mod x86;
 
 use crate::power::{Kernel, PowerKernel, Precision};
 use crate::{Lighting, Material};
+
+pub use prepared::PreparedScene;
+pub(crate) use prepared::SceneRef;
 
 #[cfg(feature = "rayon")]
 #[cfg_attr(docsrs, doc(cfg(feature = "rayon")))]
@@ -107,6 +111,53 @@ impl Soa3<'_> {
     ///
     /// ```
     /// assert!(phong::batch::Soa3 { x: &[], y: &[], z: &[] }.is_empty());
+    /// ```
+    #[must_use]
+    pub fn is_empty(&self) -> bool {
+        self.len() == Some(0)
+    }
+}
+
+/// Three mutable `f32` slices receiving the x, y and z components of a list of vectors
+/// (structure of arrays), e.g. the normals and positions a span interpolates
+/// ([`PhongShading::interpolate`](crate::shading::PhongShading::interpolate)). All three
+/// must have the same length.
+///
+/// ```
+/// use phong::batch::Soa3Mut;
+/// let (mut x, mut y, mut z) = ([0.0_f32; 3], [0.0_f32; 3], [0.0_f32; 3]);
+/// let v = Soa3Mut { x: &mut x, y: &mut y, z: &mut z };
+/// assert_eq!(v.len(), Some(3));
+/// ```
+#[derive(Debug)]
+pub struct Soa3Mut<'a> {
+    /// The x components.
+    pub x: &'a mut [f32],
+    /// The y components.
+    pub y: &'a mut [f32],
+    /// The z components.
+    pub z: &'a mut [f32],
+}
+
+impl Soa3Mut<'_> {
+    /// The common length of the three slices, or `None` if they differ.
+    ///
+    /// ```
+    /// use phong::batch::Soa3Mut;
+    /// let (mut x, mut y, mut z) = ([0.0_f32; 3], [0.0_f32; 2], [0.0_f32; 3]);
+    /// assert_eq!(Soa3Mut { x: &mut x, y: &mut y, z: &mut z }.len(), None);
+    /// ```
+    #[must_use]
+    pub fn len(&self) -> Option<usize> {
+        let n = self.x.len();
+        (self.y.len() == n && self.z.len() == n).then_some(n)
+    }
+
+    /// Whether the slices are all empty.
+    ///
+    /// ```
+    /// use phong::batch::Soa3Mut;
+    /// assert!(Soa3Mut { x: &mut [], y: &mut [], z: &mut [] }.is_empty());
     /// ```
     #[must_use]
     pub fn is_empty(&self) -> bool {

@@ -9,7 +9,7 @@
 //! |---|---|
 //! | [`Flat`](super::Flat) | the face colour, copied |
 //! | [`Gouraud`](super::Gouraud) | `w₀·C₀ + w₁·C₁ + w₂·C₂`, the same operations as `at` |
-//! | [`PhongShading`](super::PhongShading) | `N = Σ wᵢ·nᵢ` (the face normal where it cancels), `P = Σ wᵢ·pᵢ`, then [`batch::shade`] |
+//! | [`PhongShading`](super::PhongShading) | `N = Σ wᵢ·nᵢ` (the face normal where it cancels), `P = Σ wᵢ·pᵢ`, then [`batch::shade`](crate::batch::shade) |
 //!
 //! Phong shading interpolates [`SPAN_CHUNK`] samples at a time into stack buffers (one fused
 //! loop the compiler vectorises, compiled for AVX-512, AVX2 and the baseline and picked at
@@ -18,11 +18,21 @@
 //! the face normal for exactly the same samples) and hands each chunk to the batch loop,
 //! which normalises `N`. Positions are interpolated only when the scene reads them (a point
 //! or spot light, or a [`Viewer::Local`] eye).
+//!
+//! # Many spans, one batch call
+//! [`shade_span`](Prepared::shade_span) prepares the scene for every call (a few hundred
+//! nanoseconds for six lights), which outweighs shading a 24-pixel span. A renderer shades
+//! faster in either of two ways, both giving the same bits as `shade_span`:
+//! - [`shade_span_with`](Prepared::shade_span_with): the span on a
+//!   [`PreparedScene`] built once per material;
+//! - gathering: [`PhongShading::interpolate`] writes the spans of many triangles of one
+//!   material into one buffer of normals and positions, and one
+//!   [`PreparedScene::shade`] call per few thousand samples shades them all.
 
 use super::phong_shading::PhongShading;
 use super::scheme::Prepared;
 use super::triangle::CANCELLED;
-use crate::batch::{self, BatchError, Samples, Soa3, SoaRgb, SoaRgbMut};
+use crate::batch::{BatchError, PreparedScene, Samples, SceneRef, Soa3, Soa3Mut, SoaRgb, SoaRgbMut};
 use crate::power::{Exact, PowerKernel, Precision};
 use crate::{Lighting, Rgb, ShadeParts, Source, Viewer};
 use glam::Vec3;
@@ -124,7 +134,7 @@ impl<'a> From<Soa3<'a>> for Span<'a> {
 impl Prepared<'_> {
     /// Shades a span: the colour at each of many barycentric weights, written as linear
     /// RGB (unclamped). For Phong shading the power is computed by `kernel` (built for the
-    /// material's exponent, as in [`batch::shade`]); flat and Gouraud shading evaluated
+    /// material's exponent, as in [`batch::shade`](crate::batch::shade)); flat and Gouraud shading evaluated
     /// the model when they were prepared and ignore it.
     ///
     /// - `span`: the weights (and optional per-sample albedo, see [`Span`]); a [`Soa3`] of
@@ -179,12 +189,16 @@ impl Prepared<'_> {
                 }
                 Ok(())
             }
-            Prepared::Phong(p) => phong(p, span, out, |s, o| batch::shade(&p.lighting, &p.material, kernel, s, o)),
+            Prepared::Phong(p) => {
+                // The scene prepared once per span, not per chunk.
+                let scene = SceneRef::new(&p.lighting, &p.material, kernel)?;
+                phong(p, span, out, |s, o| scene.shade(s, o))
+            }
         }
     }
 
     /// [`shade_span`](Prepared::shade_span) with the kernel chosen by the output precision,
-    /// as [`batch::shade_at`] chooses it: the cheapest kernel meeting `precision` for the
+    /// as [`batch::shade_at`](crate::batch::shade_at) chooses it: the cheapest kernel meeting `precision` for the
     /// material's exponent (used by Phong shading only).
     ///
     /// ```
@@ -210,11 +224,145 @@ impl Prepared<'_> {
         match self {
             Prepared::Phong(p) => {
                 let kernel = precision.kernel(p.material.shininess());
-                phong(p, span, out, |s, o| batch::shade_kernel(&p.lighting, &p.material, &kernel, s, o))
+                let scene = SceneRef::with_kernel(&p.lighting, &p.material, &kernel)?;
+                phong(p, span, out, |s, o| scene.shade(s, o))
             }
             // The kernel is not used by flat and Gouraud shading.
             _ => self.shade_span(&Exact::new(1.0), span, out),
         }
+    }
+}
+
+impl Prepared<'_> {
+    /// [`shade_span`](Prepared::shade_span) on a scene prepared once
+    /// ([`PreparedScene`]), so that a span pays only for its samples, not for preparing the
+    /// lights. The kernel is the scene's.
+    ///
+    /// - Result: the same bits as `shade_span(scene.kernel(), span, out)`. Phong shading
+    ///   reads the lighting and material from `scene` when they equal the triangle's own
+    ///   (compared field by field, the lights by address or value); otherwise (a scene
+    ///   prepared for another material) it shades as `shade_span` would, with the triangle's
+    ///   own lighting and material and the scene's kernel: correct, only slower.
+    /// - Errors (nothing written): as [`shade_span`](Prepared::shade_span) with the scene's
+    ///   kernel; so [`BatchError::ExponentMismatch`] for a Phong-shaded triangle whose
+    ///   material's exponent is not the scene's.
+    ///
+    /// ```
+    /// use phong::batch::{PreparedScene, Soa3, SoaRgbMut};
+    /// use phong::power::Exact;
+    /// use phong::shading::{Scheme, Triangle};
+    /// use phong::{Light, Lighting, Material, Rgb, Viewer};
+    /// use glam::Vec3;
+    /// let l = [Light::directional(Vec3::Z, Rgb::WHITE)];
+    /// let s = Lighting::new(Rgb::BLACK, &l, Viewer::OPENGL_DEFAULT);
+    /// let m = Material::builder().ambient(Rgb::BLACK).diffuse(Rgb::WHITE).specular(Rgb::BLACK).shininess(1.0).build()?;
+    /// let scene = PreparedScene::new(&s, &m, Exact::new(1.0))?; // once per material
+    /// let t = Triangle::new([Vec3::ZERO, Vec3::X, Vec3::Y], [Vec3::Z, Vec3::X, Vec3::Z]);
+    /// // Vertex 0 (N = +z, N·L = 1) and halfway to vertex 1 (N·L = 1/√2).
+    /// let (w0, w1, w2) = ([1.0, 0.5], [0.0, 0.5], [0.0, 0.0]);
+    /// let (mut r, mut g, mut b) = ([0.0; 2], [0.0; 2], [0.0; 2]);
+    /// Scheme::Phong.prepare(&s, &m, &t).shade_span_with(&scene, Soa3 { x: &w0, y: &w1, z: &w2 }.into(),
+    ///     SoaRgbMut { r: &mut r, g: &mut g, b: &mut b })?;
+    /// assert!((r[0] - 1.0).abs() < 1e-6 && (r[1] - 0.707_106_8).abs() < 1e-6);
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
+    pub fn shade_span_with<K: PowerKernel>(
+        &self,
+        scene: &PreparedScene<'_, K>,
+        span: Span<'_>,
+        out: SoaRgbMut<'_>,
+    ) -> Result<(), BatchError> {
+        match self {
+            Prepared::Phong(p) if same_scene(p, scene) => {
+                check_lengths(&span, &out)?;
+                phong(p, span, out, |s, o| scene.shade(s, o))
+            }
+            _ => self.shade_span(scene.kernel(), span, out),
+        }
+    }
+}
+
+/// Whether `scene` was prepared from `p`'s lighting and material.
+fn same_scene<K: PowerKernel>(p: &PhongShading<'_>, scene: &PreparedScene<'_, K>) -> bool {
+    let (a, b) = (&p.lighting, scene.lighting());
+    p.material == *scene.material()
+        && (core::ptr::eq(a.lights(), b.lights()) || a.lights() == b.lights())
+        && a.ambient() == b.ambient()
+        && a.viewer() == b.viewer()
+        && a.two_sided() == b.two_sided()
+        && a.back_material() == b.back_material()
+}
+
+impl PhongShading<'_> {
+    /// The normals (and positions) Phong shading hands to the batch loop at many
+    /// barycentric weights, written to the caller's buffers: for gathering the spans of
+    /// many triangles of one material and shading them with one [`PreparedScene::shade`]
+    /// call per few thousand samples.
+    ///
+    /// Per sample `i` with weights `w = (w₀, w₁, w₂)` (`bary.x[i]`, `bary.y[i]`,
+    /// `bary.z[i]`):
+    /// - `normals[i] = w₀·n₀ + w₁·n₁ + w₂·n₂` with the unit vertex normals, **not
+    ///   normalised** (the batch loop normalises), or the unit face normal where that
+    ///   cancels (`‖m‖² ≤ 10⁻⁸·(|w₀| + |w₁| + |w₂|)²`, the test of
+    ///   [`normal_at`](PhongShading::normal_at), on the same operations: the same samples
+    ///   fall back); a NaN stays NaN (the batch then gives NaN, as `at` does);
+    /// - `positions[i] = p₀ + w₁·(p₁ − p₀) + w₂·(p₂ − p₀)`, the operations of
+    ///   [`Triangle::position_at`](super::Triangle::position_at) (exact at a corner), if
+    ///   `positions` is given (needed when [`PreparedScene::needs_positions`]).
+    ///
+    /// Shading these with [`PreparedScene::shade`] gives the same bits as
+    /// [`Prepared::shade_span`] on the same span.
+    /// Error (nothing written): [`BatchError::LengthMismatch`] if a slice's length differs
+    /// from `bary.x`'s.
+    ///
+    /// ```
+    /// use phong::batch::{Soa3, Soa3Mut};
+    /// use phong::shading::{PhongShading, Triangle};
+    /// use phong::{Lighting, Material, Rgb, Viewer};
+    /// use glam::Vec3;
+    /// let s = Lighting::new(Rgb::BLACK, &[], Viewer::OPENGL_DEFAULT);
+    /// let t = Triangle::new([Vec3::ZERO, Vec3::X, Vec3::Y], [Vec3::Z, Vec3::X, Vec3::X]);
+    /// let p = PhongShading::new(&s, &Material::OPENGL_DEFAULT, &t);
+    /// // Halfway along the edge from vertex 0 to vertex 1: N = (½, 0, ½), P = (½, 0, 0).
+    /// let (w0, w1, w2) = ([0.5], [0.5], [0.0]);
+    /// let (mut nx, mut ny, mut nz) = ([0.0], [0.0], [0.0]);
+    /// let (mut px, mut py, mut pz) = ([0.0], [0.0], [0.0]);
+    /// p.interpolate(
+    ///     Soa3 { x: &w0, y: &w1, z: &w2 },
+    ///     Soa3Mut { x: &mut nx, y: &mut ny, z: &mut nz },
+    ///     Some(Soa3Mut { x: &mut px, y: &mut py, z: &mut pz }),
+    /// )?;
+    /// assert_eq!((nx[0], ny[0], nz[0]), (0.5, 0.0, 0.5));
+    /// assert_eq!((px[0], py[0], pz[0]), (0.5, 0.0, 0.0));
+    /// # Ok::<(), phong::batch::BatchError>(())
+    /// ```
+    pub fn interpolate(
+        &self,
+        bary: Soa3<'_>,
+        normals: Soa3Mut<'_>,
+        positions: Option<Soa3Mut<'_>>,
+    ) -> Result<(), BatchError> {
+        let expected = bary.x.len();
+        let lengths = [
+            ("bary.y", Some(bary.y.len())),
+            ("bary.z", Some(bary.z.len())),
+            ("normals.x", Some(normals.x.len())),
+            ("normals.y", Some(normals.y.len())),
+            ("normals.z", Some(normals.z.len())),
+            ("positions.x", positions.as_ref().map(|p| p.x.len())),
+            ("positions.y", positions.as_ref().map(|p| p.y.len())),
+            ("positions.z", positions.as_ref().map(|p| p.z.len())),
+        ];
+        for (slice, found) in lengths {
+            if let Some(found) = found
+                && found != expected
+            {
+                return Err(BatchError::LengthMismatch { slice, expected, found });
+            }
+        }
+        let Soa3Mut { x, y, z } = normals;
+        interpolate_chunk(self, [bary.x, bary.y, bary.z], [x, y, z], positions.map(|q| [q.x, q.y, q.z]));
+        Ok(())
     }
 }
 
@@ -401,41 +549,69 @@ fn interpolate_chunk(p: &PhongShading<'_>, w: [&[f32]; 3], n: [&mut [f32]; 3], q
     }
 }
 
+/// Samples interpolated per block: spans are short (a few pixels per row of a small
+/// triangle), and a loop over zipped slices runs those few samples one at a time; blocks
+/// of eight fixed-size lanes (the tail zero-padded) run even a five-sample span as one
+/// vector step.
+const BLOCK: usize = 8;
+
+/// `s` in a block, zero-padded (`s.len() ≤ BLOCK`).
+#[inline(always)]
+fn pad(s: &[f32]) -> [f32; BLOCK] {
+    if let Ok(a) = <[f32; BLOCK]>::try_from(s) {
+        return a;
+    }
+    let mut b = [0.0; BLOCK];
+    for (d, &v) in b.iter_mut().zip(s) {
+        *d = v;
+    }
+    b
+}
+
+/// The first `d.len() ≤ BLOCK` lanes of `s` into `d`.
+#[inline(always)]
+fn store(d: &mut [f32], s: &[f32; BLOCK]) {
+    if let Ok(d) = <&mut [f32; BLOCK]>::try_from(&mut *d) {
+        *d = *s;
+        return;
+    }
+    for (d, &v) in d.iter_mut().zip(s) {
+        *d = v;
+    }
+}
+
 /// `p = p₀ + w₁·(p₁ − p₀) + w₂·(p₂ − p₀)` per component, exactly the operations of
 /// `Triangle::position_at` (exact at a corner and on a point face); where any component of
 /// that is not finite (an edge overflowed, or NaN input), `w₀·p₀ + w₁·p₁ + w₂·p₂`, as
-/// `position_at`'s cold path. `w₀` is read only there.
+/// `position_at`'s cold path. `w₀` is read only there. Zero weights (the padding) give `p₀`.
 #[inline(always)]
-fn interpolate(v: &[Vec3; 3], w: [&[f32]; 3], out: [&mut [f32]; 3]) {
+fn position_block(v: &[Vec3; 3], [w0, w1, w2]: &[[f32; BLOCK]; 3]) -> [[f32; BLOCK]; 3] {
     let [p0, p1, p2] = *v;
     let (e1, e2) = (p1 - p0, p2 - p0);
-    let [ox, oy, oz] = out;
-    let outs = ox.iter_mut().zip(oy.iter_mut()).zip(oz.iter_mut());
-    let weights = w[0].iter().zip(w[1]).zip(w[2]);
-    for (((ox, oy), oz), ((&w0, &w1), &w2)) in outs.zip(weights) {
+    let mut out = [[0.0; BLOCK]; 3];
+    for i in 0..BLOCK {
+        let (w0, w1, w2) = (w0[i], w1[i], w2[i]);
         let x = p0.x + e1.x * w1 + e2.x * w2;
         let y = p0.y + e1.y * w1 + e2.y * w2;
         let z = p0.z + e1.z * w1 + e2.z * w2;
         let finite = x.is_finite() && y.is_finite() && z.is_finite();
-        *ox = if finite { x } else { p0.x * w0 + p1.x * w1 + p2.x * w2 };
-        *oy = if finite { y } else { p0.y * w0 + p1.y * w1 + p2.y * w2 };
-        *oz = if finite { z } else { p0.z * w0 + p1.z * w1 + p2.z * w2 };
+        out[0][i] = if finite { x } else { p0.x * w0 + p1.x * w1 + p2.x * w2 };
+        out[1][i] = if finite { y } else { p0.y * w0 + p1.y * w1 + p2.y * w2 };
+        out[2][i] = if finite { z } else { p0.z * w0 + p1.z * w1 + p2.z * w2 };
     }
+    out
 }
 
 /// `m = Σ wᵢ·nᵢ`, or `face` where it cancels: `‖m‖² ≤ 10⁻⁸·(|w₀| + |w₁| + |w₂|)²` (or is
 /// infinite), exactly the test of `Triangle::normal_at` on the same operations; a NaN `m`
 /// is kept (the batch then gives NaN, as `at` does). `m` is left unnormalised: the batch
-/// loop normalises every normal anyway.
+/// loop normalises every normal anyway. Zero weights (the padding) give `face`.
 #[inline(always)]
-fn interpolate_normals(normals: &[Vec3; 3], face: Vec3, w: [&[f32]; 3], out: [&mut [f32]; 3]) {
+fn normal_block(normals: &[Vec3; 3], face: Vec3, [w0, w1, w2]: &[[f32; BLOCK]; 3]) -> [[f32; BLOCK]; 3] {
     let [n0, n1, n2] = *normals;
-    let [ox, oy, oz] = out;
-    // One fused pass over zipped slices (no indexing, so no bounds checks in the way of
-    // the vectoriser).
-    let outs = ox.iter_mut().zip(oy.iter_mut()).zip(oz.iter_mut());
-    let weights = w[0].iter().zip(w[1]).zip(w[2]);
-    for (((ox, oy), oz), ((&w0, &w1), &w2)) in outs.zip(weights) {
+    let mut out = [[0.0; BLOCK]; 3];
+    for i in 0..BLOCK {
+        let (w0, w1, w2) = (w0[i], w1[i], w2[i]);
         let x = n0.x * w0 + n1.x * w1 + n2.x * w2;
         let y = n0.y * w0 + n1.y * w1 + n2.y * w2;
         let z = n0.z * w0 + n1.z * w1 + n2.z * w2;
@@ -443,10 +619,40 @@ fn interpolate_normals(normals: &[Vec3; 3], face: Vec3, w: [&[f32]; 3], out: [&m
         let scale = w0.abs() + w1.abs() + w2.abs();
         // `!(a <= b)` rather than `a > b`: NaN keeps `m`.
         let keep = !(len2 <= CANCELLED * scale * scale || len2 == f32::INFINITY);
-        *ox = if keep { x } else { face.x };
-        *oy = if keep { y } else { face.y };
-        *oz = if keep { z } else { face.z };
+        out[0][i] = if keep { x } else { face.x };
+        out[1][i] = if keep { y } else { face.y };
+        out[2][i] = if keep { z } else { face.z };
     }
+    out
+}
+
+/// Runs `block` over the weights `w` a [`BLOCK`] at a time, writing its three outputs to
+/// `out` (all slices of one length, checked by the callers; zipped chunks, so no indexing
+/// can fail).
+#[inline(always)]
+fn blocks(w: [&[f32]; 3], out: [&mut [f32]; 3], block: impl Fn(&[[f32; BLOCK]; 3]) -> [[f32; BLOCK]; 3]) {
+    let [w0, w1, w2] = w;
+    let [ox, oy, oz] = out;
+    let weights = w0.chunks(BLOCK).zip(w1.chunks(BLOCK)).zip(w2.chunks(BLOCK));
+    let outs = ox.chunks_mut(BLOCK).zip(oy.chunks_mut(BLOCK)).zip(oz.chunks_mut(BLOCK));
+    for (((a, b), c), ((x, y), z)) in weights.zip(outs) {
+        let [rx, ry, rz] = block(&[pad(a), pad(b), pad(c)]);
+        store(x, &rx);
+        store(y, &ry);
+        store(z, &rz);
+    }
+}
+
+/// The normals of a span, [`BLOCK`] samples at a time.
+#[inline(always)]
+fn interpolate_normals(normals: &[Vec3; 3], face: Vec3, w: [&[f32]; 3], out: [&mut [f32]; 3]) {
+    blocks(w, out, |w| normal_block(normals, face, w));
+}
+
+/// The positions of a span, [`BLOCK`] samples at a time.
+#[inline(always)]
+fn interpolate(v: &[Vec3; 3], w: [&[f32]; 3], out: [&mut [f32]; 3]) {
+    blocks(w, out, |w| position_block(v, w));
 }
 
 // Hand-worked cases.
