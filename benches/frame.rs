@@ -28,11 +28,11 @@ fn bench(c: &mut Criterion) {
         b.iter(|| frame::naive(&scene, black_box(&vis), &mut Stages::default()))
     });
     g.bench_function("(b) crate: choose + spans + encode, 1 thread", |b| {
-        b.iter(|| frame::crate_path(&scene, black_box(&vis), &mut Stages::default()))
+        b.iter(|| frame::crate_path(&scene, black_box(&vis), &mut Stages::default(), frame::CHOOSE_FROM))
     });
     #[cfg(feature = "rayon")]
     g.bench_function("(b) crate: choose + spans + encode, rayon", |b| {
-        b.iter(|| frame::crate_path_par(&scene, black_box(&vis), &mut Stages::default()))
+        b.iter(|| frame::crate_path_par(&scene, black_box(&vis), &mut Stages::default(), frame::CHOOSE_FROM))
     });
     g.finish();
 }

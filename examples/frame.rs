@@ -3,9 +3,10 @@
 //! lights, a spot and a local eye; see `examples/common/frame.rs`), rendered two ways from
 //! one visibility buffer:
 //! (a) per pixel `Lighting::shade` on the interpolated normal, then `Srgb8::from_linear`;
-//! (b) `Scheme::cheapest` per triangle, the triangle's pixels as one span through the batch
-//!     path, then the encode — single-threaded, and with `rayon` when built with
-//!     `--features rayon`.
+//! (b) `Scheme::cheapest` per triangle where it can pay, one `PreparedScene` per material,
+//!     the Phong-shaded runs of many triangles gathered into one batch call per 4096
+//!     samples, flat and Gouraud runs as spans, then the batch encoder — single-threaded,
+//!     and with `rayon` when built with `--features rayon`.
 //!
 //! ```text
 //! cargo run --release --features rayon --example frame          # docs/img/frame.png + table
@@ -68,7 +69,7 @@ fn best(v: Vec<Duration>) -> f64 {
 /// Per-stage best times over the rounds.
 fn medians(rounds: &[Stages]) -> [f64; 6] {
     let m = |f: fn(&Stages) -> Duration| best(rounds.iter().map(f).collect());
-    [m(|s| s.raster), m(|s| s.sort), m(|s| s.choose), m(|s| s.shade), m(|s| s.encode), m(|s| s.shading())]
+    [m(|s| s.raster), m(|s| s.group), m(|s| s.choose), m(|s| s.shade), m(|s| s.encode), m(|s| s.shading())]
 }
 
 fn main() -> Result<(), Box<dyn Error>> {
@@ -90,7 +91,7 @@ fn main() -> Result<(), Box<dyn Error>> {
     let mut crate_rounds = Vec::new();
     #[cfg(feature = "rayon")]
     let mut par_rounds = Vec::new();
-    let (mut reference, mut ours, mut schemes) = (Vec::new(), Vec::new(), [0; 3]);
+    let (mut reference, mut ours, mut schemes, mut asked) = (Vec::new(), Vec::new(), [0; 3], 0);
     #[cfg(feature = "rayon")]
     let mut ours_par = Vec::new();
     let mut covered = 0;
@@ -103,26 +104,28 @@ fn main() -> Result<(), Box<dyn Error>> {
         reference = frame::naive(&scene, &vis, &mut s);
         naive_rounds.push(s);
         let mut s = Stages { raster, ..Stages::default() };
-        (ours, schemes) = frame::crate_path(&scene, &vis, &mut s);
+        (ours, schemes, asked) = frame::crate_path(&scene, &vis, &mut s, frame::CHOOSE_FROM);
         crate_rounds.push(s);
         #[cfg(feature = "rayon")]
         {
             let mut s = Stages { raster, ..Stages::default() };
-            (ours_par, _) = frame::crate_path_par(&scene, &vis, &mut s);
+            (ours_par, ..) = frame::crate_path_par(&scene, &vis, &mut s, frame::CHOOSE_FROM);
             par_rounds.push(s);
         }
     }
     let pixels = (a.width * a.height) as usize;
     let visible: usize = schemes.iter().sum();
     println!(
-        "covered pixels: {covered} ({:.1} %); visible triangles: {visible} (flat {}, Gouraud {}, Phong {})",
+        "covered pixels: {covered} ({:.1} %); visible triangles: {visible} (flat {}, Gouraud {}, Phong {}); \
+         Scheme::cheapest asked for the {asked} covering ≥ {} pixels",
         100.0 * covered as f64 / pixels as f64,
         schemes[0],
         schemes[1],
-        schemes[2]
+        schemes[2],
+        frame::CHOOSE_FROM
     );
     println!("\nms per frame (each stage: best of {} rounds)", a.rounds.max(1));
-    println!("| path | raster | sort | choose | shade | encode | after raster | total |");
+    println!("| path | raster | group | choose | shade | encode | after raster | total |");
     println!("|---|---:|---:|---:|---:|---:|---:|---:|");
     let row = |name: &str, m: [f64; 6]| {
         println!(
@@ -170,8 +173,24 @@ fn main() -> Result<(), Box<dyn Error>> {
         if max > 1 {
             return Err(format!("frame check: (b) is {max} codes from exact Phong shading (limit 1)").into());
         }
-        if scene.mesh.triangles.len() < 100_000 || schemes.contains(&0) {
-            return Err(format!("frame check: scene too small or a scheme never chosen ({schemes:?})").into());
+        if scene.mesh.triangles.len() < 100_000 {
+            return Err("frame check: scene too small".into());
+        }
+        // The chooser asked about every visible triangle: every scheme must be chosen
+        // somewhere, and stay within one code too.
+        let vis = frame::raster(&scene, a.width, a.height);
+        let (all, schemes, _) = frame::crate_path(&scene, &vis, &mut Stages::default(), 0);
+        let (max, share) = frame::compare(&reference, &all);
+        println!(
+            "Scheme::cheapest for every visible triangle (flat {}, Gouraud {}, Phong {}): max {max} code(s), \
+             {share:.3} % of pixels differ",
+            schemes[0], schemes[1], schemes[2]
+        );
+        if max > 1 || schemes.contains(&0) {
+            return Err(format!(
+                "frame check: {max} codes with every triangle chosen, or a scheme never chosen ({schemes:?})"
+            )
+            .into());
         }
         println!("frame check passed");
     }

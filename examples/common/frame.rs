@@ -12,18 +12,21 @@
 //!   the position, [`Lighting::shade`] (for the textured ground `Lighting::shade_parts`,
 //!   the texel multiplying the diffuse part), then [`Srgb8::from_linear`]. This is also the exact
 //!   per-pixel Phong shading that (b) is measured against.
-//! - (b) the crate's path: pixels bucketed by triangle; per visible triangle
-//!   [`Scheme::cheapest`] and [`Scheme::prepare`]; the triangle's pixels as one span through
-//!   [`Prepared::shade_span_at`] (the batch loop, `Precision::Srgb8`; the ground's texels
-//!   as the span's per-sample albedo); then the batch sRGB encoder [`srgb::encode_rgb8`].
+//! - (b) the crate's path: the pixels each triangle covers counted (group); per visible
+//!   triangle [`Scheme::cheapest`] where it can pay (from [`CHOOSE_FROM`] pixels; smaller
+//!   triangles are Phong-shaded) and [`Scheme::prepare`] (choose); one
+//!   [`PreparedScene`] per material, the visibility buffer cut into runs of one triangle,
+//!   Phong runs interpolated into their material's buffer and shaded [`GATHER`] samples
+//!   per batch call (`Precision::Srgb8`; the ground's texels as per-sample albedo), flat
+//!   and Gouraud runs as spans (shade); then the batch sRGB encoder [`srgb::encode_rgb8`].
 
 use super::mesh::{self, Mesh};
 use super::raster::Camera;
 use super::visibility::{self, EMPTY, Visibility};
 use glam::Vec3;
-use phong::batch::{Soa3, SoaRgb, SoaRgbMut};
+use phong::batch::{PreparedScene, Samples, Soa3, Soa3Mut, SoaRgb, SoaRgbMut};
 use phong::power::Precision;
-use phong::shading::{Prepared, Scheme, Span, Triangle};
+use phong::shading::{PhongShading, Prepared, Scheme, Span, Triangle};
 use phong::srgb::{self, Srgb8};
 use phong::{Light, Lighting, Lobe, Material, Rgb, Viewer};
 use std::time::{Duration, Instant};
@@ -65,11 +68,17 @@ impl Texture {
     }
 
     /// The texel index under world position `p`.
+    ///
+    /// Both paths use it. `size` is a power of two, so `% size` is a mask; `floor` is
+    /// written out (a default x86-64 build has no rounding instruction and calls `floorf`):
+    /// for `|u| < 2³¹` truncating and stepping down where that rounded up is exactly
+    /// `floor`.
     pub fn index(&self, p: Vec3) -> usize {
         let n = self.size as f32;
         let (u, v) = (p.x * 0.5, p.z * 0.5);
-        let x = ((u - u.floor()) * n) as usize % self.size;
-        let y = ((v - v.floor()) * n) as usize % self.size;
+        let mask = self.size - 1;
+        let x = ((u - floor(u)) * n) as usize & mask;
+        let y = ((v - floor(v)) * n) as usize & mask;
         y * self.size + x
     }
 
@@ -77,6 +86,12 @@ impl Texture {
         let i = self.index(p);
         Rgb::new(self.texels[0][i], self.texels[1][i], self.texels[2][i])
     }
+}
+
+/// `⌊x⌋` for `|x| < 2³¹` (the floor's coordinates; NaN gives 0, as `as` does).
+fn floor(x: f32) -> f32 {
+    let t = x as i32 as f32;
+    if t > x { t - 1.0 } else { t }
 }
 
 /// Geometry, a material per triangle, lights and camera.
@@ -185,7 +200,8 @@ pub fn scene() -> Scene {
 #[derive(Clone, Copy, Debug, Default)]
 pub struct Stages {
     pub raster: Duration,
-    pub sort: Duration,
+    /// Path (b): the pixels each triangle covers.
+    pub group: Duration,
     pub choose: Duration,
     pub shade: Duration,
     pub encode: Duration,
@@ -194,7 +210,7 @@ pub struct Stages {
 impl Stages {
     /// Everything after the (shared) raster stage.
     pub fn shading(&self) -> Duration {
-        self.sort + self.choose + self.shade + self.encode
+        self.group + self.choose + self.shade + self.encode
     }
     pub fn total(&self) -> Duration {
         self.raster + self.shading()
@@ -259,198 +275,315 @@ pub fn tolerance(m: &Material) -> f32 {
     0.75 / (255.0 * slope)
 }
 
-/// Path (b)'s per-frame state: pixels bucketed by triangle, and the prepared triangles.
-pub struct Spans<'a> {
-    /// Visible triangles, in index order.
-    pub visible: Vec<u32>,
-    /// `start[k]..start[k + 1]`: the sorted samples of `visible[k]`.
-    pub start: Vec<usize>,
-    /// The pixel index of each sorted sample.
-    pub pixel: Vec<u32>,
-    /// The sorted samples' weights.
-    pub bary: [Vec<f32>; 3],
+/// Triangles covering fewer pixels than this are Phong-shaded without asking
+/// [`Scheme::cheapest`]: the chooser (≈ 0.4 µs) and Gouraud's three vertex evaluations cost
+/// more than Phong-shading that many samples through the batch (≈ 10 ns each for this
+/// six-light scene), so a cheaper scheme could not pay for the choice.
+pub const CHOOSE_FROM: u32 = 64;
+
+/// Samples gathered per material before one batch call: 1024 samples of normals,
+/// positions and albedo are 36 KiB, so the six materials' buffers (216 KiB) stay in L2
+/// beside the prepared triangles; on a prepared scene a call's set-up is small beside
+/// 1024 samples.
+pub const GATHER: usize = 1024;
+
+/// Path (b)'s per-frame state: which triangles are visible and how each is shaded.
+pub struct Choice<'a> {
+    /// Per triangle: its index in `prepared`, [`LAZY`] if it is Phong-shaded without
+    /// asking (prepared where the shade stage first meets it, while its data is in cache),
+    /// or [`HIDDEN`] if it covers no pixel.
+    pub slot: Vec<u32>,
+    /// The triangles [`Scheme::cheapest`] was asked about, prepared.
     pub prepared: Vec<Prepared<'a>>,
-    /// How many visible triangles chose each scheme: flat, Gouraud, Phong.
+    /// How many visible triangles are shaded by each scheme: flat, Gouraud, Phong.
     pub schemes: [usize; 3],
+    /// How many of them [`Scheme::cheapest`] was asked about (the rest cover fewer
+    /// pixels than the threshold, [`CHOOSE_FROM`] by default).
+    pub asked: usize,
 }
 
-/// Counting sort of the covered pixels by triangle.
-pub fn sort(scene: &Scene, vis: &Visibility) -> Spans<'static> {
-    let tris = scene.mesh.triangles.len();
-    let mut count = vec![0u32; tris + 1];
+/// [`Choice::slot`] of a triangle covering no pixel.
+pub const HIDDEN: u32 = u32::MAX;
+/// [`Choice::slot`] of a triangle Phong-shaded without asking the chooser.
+pub const LAZY: u32 = u32::MAX - 1;
+
+/// The pixels each triangle covers (one pass over the visibility buffer).
+pub fn count(scene: &Scene, vis: &Visibility) -> Vec<u32> {
+    let mut count = vec![0u32; scene.mesh.triangles.len()];
     for &t in &vis.triangle {
-        if t != EMPTY {
-            count[t as usize] += 1;
+        if let Some(c) = count.get_mut(t as usize) {
+            *c += 1;
         }
     }
-    let mut visible = Vec::new();
-    let mut start = Vec::new();
-    let mut offset = vec![0u32; tris];
-    let mut at = 0usize;
-    for t in 0..tris {
-        if count[t] > 0 {
-            visible.push(t as u32);
-            start.push(at);
-            offset[t] = at as u32;
-            at += count[t] as usize;
-        }
-    }
-    start.push(at);
-    let mut pixel = vec![0u32; at];
-    let mut bary = [vec![0.0; at], vec![0.0; at], vec![0.0; at]];
-    for (i, &t) in vis.triangle.iter().enumerate() {
-        if t != EMPTY {
-            let k = offset[t as usize] as usize;
-            offset[t as usize] += 1;
-            pixel[k] = i as u32;
-            for (to, from) in bary.iter_mut().zip(&vis.bary) {
-                to[k] = from[i];
-            }
-        }
-    }
-    Spans { visible, start, pixel, bary, prepared: Vec::new(), schemes: [0; 3] }
+    count
 }
 
-/// `Scheme::cheapest` and `prepare` for one triangle.
-fn choose_one<'a>(scene: &Scene, lighting: &Lighting<'a>, tolerances: &[f32], t: u32) -> Prepared<'a> {
-    let k = scene.material_of[t as usize] as usize;
+/// [`Scheme::cheapest`] for triangle `t`, prepared.
+fn choose_one<'a>(scene: &Scene, lighting: &Lighting<'a>, tolerances: &[f32], t: usize) -> Prepared<'a> {
+    let k = scene.material_of[t] as usize;
     let m = &scene.materials[k];
-    let tri = scene.triangle(t as usize);
+    let tri = scene.triangle(t);
     Scheme::cheapest(lighting, m, &tri, tolerances[k]).prepare(lighting, m, &tri)
 }
 
-fn count_schemes(prepared: &[Prepared<'_>]) -> [usize; 3] {
-    let mut s = [0; 3];
-    for p in prepared {
-        s[p.scheme() as usize] += 1;
+/// Asks the chooser about every triangle covering at least `from` pixels (`prepare` maps
+/// them to their prepared schemes, serially or in parallel); the other visible triangles
+/// are [`LAZY`].
+fn choose<'a>(count: &[u32], from: u32, prepare: impl FnOnce(&[usize]) -> Vec<Prepared<'a>>) -> Choice<'a> {
+    let mut slot = vec![HIDDEN; count.len()];
+    let mut asked = Vec::new();
+    let mut lazy = 0;
+    for (t, &c) in count.iter().enumerate() {
+        if c >= from.max(1) {
+            slot[t] = asked.len() as u32;
+            asked.push(t);
+        } else if c > 0 {
+            slot[t] = LAZY;
+            lazy += 1;
+        }
     }
-    s
+    let prepared = prepare(&asked);
+    let mut schemes = [0, 0, lazy];
+    for p in &prepared {
+        schemes[p.scheme() as usize] += 1;
+    }
+    Choice { slot, prepared, schemes, asked: asked.len() }
 }
 
-/// Chooses and prepares every visible triangle.
-pub fn choose<'a>(scene: &Scene, lighting: &Lighting<'a>, spans: Spans<'_>) -> Spans<'a> {
-    let tolerances: Vec<f32> = scene.materials.iter().map(tolerance).collect();
-    let prepared: Vec<Prepared<'a>> =
-        spans.visible.iter().map(|&t| choose_one(scene, lighting, &tolerances, t)).collect();
-    let schemes = count_schemes(&prepared);
-    Spans { visible: spans.visible, start: spans.start, pixel: spans.pixel, bary: spans.bary, prepared, schemes }
+/// One material's gathered samples: interpolated normals and positions, albedo, and where
+/// the shaded samples go (runs of consecutive pixels).
+struct Gather {
+    normals: [Vec<f32>; 3],
+    positions: [Vec<f32>; 3],
+    albedo: [Vec<f32>; 3],
+    len: usize,
+    /// The pixel of each gathered sample (relative to the band's first pixel).
+    pixels: Vec<u32>,
 }
 
-/// Shades the spans `k0..k1` of `spans` into `out` (the sorted samples from
-/// `spans.start[k0]`); textured triangles look their albedo up per sample first.
-fn shade_spans(scene: &Scene, spans: &Spans<'_>, k0: usize, k1: usize, out: [&mut [f32]; 3]) {
-    let base = spans.start[k0];
-    let [r, g, b] = out;
+impl Gather {
+    fn new() -> Gather {
+        let v = || [vec![0.0; GATHER], vec![0.0; GATHER], vec![0.0; GATHER]];
+        Gather { normals: v(), positions: v(), albedo: v(), len: 0, pixels: Vec::with_capacity(GATHER) }
+    }
+
+    /// Shades the gathered samples in one batch call and copies them to their pixels
+    /// (`planes` start at pixel `base`).
+    fn flush(
+        &mut self,
+        scene: &PreparedScene<'_>,
+        textured: bool,
+        tmp: &mut [Vec<f32>; 3],
+        planes: &mut [&mut [f32]; 3],
+    ) {
+        let n = self.len;
+        let (v, q) = (&self.normals, &self.positions);
+        let normals = Soa3 { x: &v[0][..n], y: &v[1][..n], z: &v[2][..n] };
+        let mut samples = Samples::new(normals).with_positions(Soa3 { x: &q[0][..n], y: &q[1][..n], z: &q[2][..n] });
+        if textured {
+            let a = &self.albedo;
+            samples = samples.with_diffuse(SoaRgb { r: &a[0][..n], g: &a[1][..n], b: &a[2][..n] });
+        }
+        let [r, g, b] = tmp;
+        scene.shade(samples, SoaRgbMut { r: &mut r[..n], g: &mut g[..n], b: &mut b[..n] }).unwrap();
+        // Per sample, not per run: runs are a few pixels, too short for `memcpy`.
+        for (plane, from) in planes.iter_mut().zip(tmp.iter()) {
+            for (&p, &v) in self.pixels.iter().zip(&from[..n]) {
+                plane[p as usize] = v;
+            }
+        }
+        self.pixels.clear();
+        self.len = 0;
+    }
+}
+
+/// Shades the pixels `base..base + planes[0].len()` into `planes` (pre-filled with the
+/// background): the visibility buffer is cut into runs of consecutive pixels of one
+/// triangle; a Phong-shaded run is interpolated into its material's gather buffer
+/// ([`PhongShading::interpolate`]), and each full buffer is shaded by one
+/// [`PreparedScene::shade`] call; flat and Gouraud runs are shaded as spans directly.
+fn shade_pixels(
+    scene: &Scene,
+    vis: &Visibility,
+    choice: &Choice<'_>,
+    scenes: &[PreparedScene<'_>],
+    base: usize,
+    mut planes: [&mut [f32]; 3],
+) {
+    let end = base + planes[0].len();
+    let mut gathers: Vec<Gather> = scenes.iter().map(|_| Gather::new()).collect();
+    let mut tmp = [vec![0.0; GATHER], vec![0.0; GATHER], vec![0.0; GATHER]];
     let mut albedo: [Vec<f32>; 3] = Default::default();
-    for k in k0..k1 {
-        let (s, e) = (spans.start[k], spans.start[k + 1]);
-        let bary = Soa3 { x: &spans.bary[0][s..e], y: &spans.bary[1][s..e], z: &spans.bary[2][s..e] };
-        let t = spans.visible[k] as usize;
-        let mut span = Span::new(bary);
-        if scene.textured[scene.material_of[t] as usize] {
-            let tri = scene.triangle(t);
-            for c in &mut albedo {
-                c.clear();
+    // The lazily prepared Phong triangles of this range, and where each is.
+    let lighting = scene.lighting();
+    let mut cache = vec![HIDDEN; scene.mesh.triangles.len()];
+    let mut phongs = Vec::new();
+    let tris = &vis.triangle[..end];
+    let mut i = base;
+    while i < end {
+        let t = tris[i];
+        let mut e = i + 1;
+        while e < end && e - i < GATHER && tris[e] == t {
+            e += 1;
+        }
+        let (s, n) = (i, e - i);
+        i = e;
+        if t == EMPTY {
+            continue;
+        }
+        let k = scene.material_of[t as usize] as usize;
+        let textured = scene.textured[k];
+        let bary = Soa3 { x: &vis.bary[0][s..e], y: &vis.bary[1][s..e], z: &vis.bary[2][s..e] };
+        let slot = choice.slot[t as usize];
+        let prepared = if slot == LAZY {
+            let c = &mut cache[t as usize];
+            if *c == HIDDEN {
+                *c = phongs.len() as u32;
+                phongs.push(Prepared::Phong(PhongShading::new(
+                    &lighting,
+                    &scene.materials[k],
+                    &scene.triangle(t as usize),
+                )));
             }
-            for i in 0..e - s {
-                let texel = scene.texture.index(tri.position_at(Vec3::new(bary.x[i], bary.y[i], bary.z[i])));
-                for (a, tex) in albedo.iter_mut().zip(&scene.texture.texels) {
-                    a.push(tex[texel]);
+            &phongs[*c as usize]
+        } else {
+            &choice.prepared[slot as usize]
+        };
+        match prepared {
+            Prepared::Phong(p) => {
+                let g = &mut gathers[k];
+                if g.len + n > GATHER {
+                    g.flush(&scenes[k], textured, &mut tmp, &mut planes);
                 }
+                let o = g.len;
+                let [nx, ny, nz] = &mut g.normals;
+                let [px, py, pz] = &mut g.positions;
+                let normals = Soa3Mut { x: &mut nx[o..o + n], y: &mut ny[o..o + n], z: &mut nz[o..o + n] };
+                let positions = Soa3Mut { x: &mut px[o..o + n], y: &mut py[o..o + n], z: &mut pz[o..o + n] };
+                p.interpolate(bary, normals, Some(positions)).unwrap();
+                if textured {
+                    for j in o..o + n {
+                        let texel = scene.texture.index(Vec3::new(px[j], py[j], pz[j]));
+                        for (a, tex) in g.albedo.iter_mut().zip(&scene.texture.texels) {
+                            a[j] = tex[texel];
+                        }
+                    }
+                }
+                g.pixels.extend((s - base) as u32..(e - base) as u32);
+                g.len += n;
             }
-            span = span.with_diffuse(SoaRgb { r: &albedo[0], g: &albedo[1], b: &albedo[2] });
+            cheap => {
+                let mut span = Span::new(bary);
+                if textured {
+                    let tri = scene.triangle(t as usize);
+                    for c in &mut albedo {
+                        c.clear();
+                    }
+                    for j in 0..n {
+                        let texel = scene.texture.index(tri.position_at(Vec3::new(bary.x[j], bary.y[j], bary.z[j])));
+                        for (a, tex) in albedo.iter_mut().zip(&scene.texture.texels) {
+                            a.push(tex[texel]);
+                        }
+                    }
+                    span = span.with_diffuse(SoaRgb { r: &albedo[0], g: &albedo[1], b: &albedo[2] });
+                }
+                let [r, g, b] = &mut planes;
+                let (a, z) = (s - base, e - base);
+                cheap
+                    .shade_span_with(&scenes[k], span, SoaRgbMut { r: &mut r[a..z], g: &mut g[a..z], b: &mut b[a..z] })
+                    .unwrap();
+            }
         }
-        let (s, e) = (s - base, e - base);
-        let out = SoaRgbMut { r: &mut r[s..e], g: &mut g[s..e], b: &mut b[s..e] };
-        spans.prepared[k].shade_span_at(Precision::Srgb8, span, out).unwrap();
+    }
+    for (k, g) in gathers.iter_mut().enumerate() {
+        if g.len > 0 {
+            g.flush(&scenes[k], scene.textured[k], &mut tmp, &mut planes);
+        }
     }
 }
 
-/// Scatters the sorted shaded samples to the image's planes (background elsewhere).
-fn scatter(spans: &Spans<'_>, sorted: &[Vec<f32>; 3], pixels: usize) -> [Vec<f32>; 3] {
-    let mut planes = [vec![BACKGROUND.r; pixels], vec![BACKGROUND.g; pixels], vec![BACKGROUND.b; pixels]];
-    for (k, &p) in spans.pixel.iter().enumerate() {
-        for (to, from) in planes.iter_mut().zip(sorted) {
-            to[p as usize] = from[k];
-        }
-    }
-    planes
+/// One prepared scene per material (Phong shading's batch calls read it).
+fn prepare_scenes<'a>(scene: &Scene, lighting: &Lighting<'a>) -> Vec<PreparedScene<'a>> {
+    scene.materials.iter().map(|m| PreparedScene::at(lighting, m, Precision::Srgb8)).collect()
 }
 
-/// Path (b), single-threaded.
-pub fn crate_path(scene: &Scene, vis: &Visibility, stages: &mut Stages) -> (Vec<u8>, [usize; 3]) {
+fn background(pixels: usize) -> [Vec<f32>; 3] {
+    [vec![BACKGROUND.r; pixels], vec![BACKGROUND.g; pixels], vec![BACKGROUND.b; pixels]]
+}
+
+/// Path (b), single-threaded: returns the bytes, the scheme counts and how many triangles
+/// the chooser was asked about (those covering at least `choose_from` pixels:
+/// [`CHOOSE_FROM`], or 0 to ask for every visible triangle).
+pub fn crate_path(
+    scene: &Scene,
+    vis: &Visibility,
+    stages: &mut Stages,
+    choose_from: u32,
+) -> (Vec<u8>, [usize; 3], usize) {
     let lighting = scene.lighting();
     let pixels = vis.triangle.len();
     let t0 = Instant::now();
-    let spans = sort(scene, vis);
+    let count = count(scene, vis);
     let t1 = Instant::now();
-    let spans = choose(scene, &lighting, spans);
+    let tolerances: Vec<f32> = scene.materials.iter().map(tolerance).collect();
+    let choice = choose(&count, choose_from, |asked| {
+        asked.iter().map(|&t| choose_one(scene, &lighting, &tolerances, t)).collect()
+    });
     let t2 = Instant::now();
-    let total = spans.pixel.len();
-    let mut sorted = [vec![0.0; total], vec![0.0; total], vec![0.0; total]];
+    let scenes = prepare_scenes(scene, &lighting);
+    let mut planes = background(pixels);
     {
-        let [r, g, b] = &mut sorted;
-        shade_spans(scene, &spans, 0, spans.visible.len(), [r, g, b]);
+        let [r, g, b] = &mut planes;
+        shade_pixels(scene, vis, &choice, &scenes, 0, [r, g, b]);
     }
-    let planes = scatter(&spans, &sorted, pixels);
     let t3 = Instant::now();
     let mut out = vec![0; pixels * 3];
     encode_planes([&planes[0], &planes[1], &planes[2]], &mut out);
     let t4 = Instant::now();
-    *stages = Stages { raster: stages.raster, sort: t1 - t0, choose: t2 - t1, shade: t3 - t2, encode: t4 - t3 };
-    (out, spans.schemes)
+    *stages = Stages { raster: stages.raster, group: t1 - t0, choose: t2 - t1, shade: t3 - t2, encode: t4 - t3 };
+    (out, choice.schemes, choice.asked)
 }
 
-/// Path (b) with `rayon`: choose, shade and encode on every core (sort and scatter serial).
+/// Path (b) with `rayon`: choose, shade and encode on every core, the image cut into eight
+/// bands that each gather their own samples (the count is serial).
 #[cfg(feature = "rayon")]
-pub fn crate_path_par(scene: &Scene, vis: &Visibility, stages: &mut Stages) -> (Vec<u8>, [usize; 3]) {
+pub fn crate_path_par(
+    scene: &Scene,
+    vis: &Visibility,
+    stages: &mut Stages,
+    choose_from: u32,
+) -> (Vec<u8>, [usize; 3], usize) {
     use rayon::prelude::*;
     let lighting = scene.lighting();
     let pixels = vis.triangle.len();
     let t0 = Instant::now();
-    let spans = sort(scene, vis);
+    let count = count(scene, vis);
     let t1 = Instant::now();
     let tolerances: Vec<f32> = scene.materials.iter().map(tolerance).collect();
-    let prepared: Vec<Prepared<'_>> =
-        spans.visible.par_iter().map(|&t| choose_one(scene, &lighting, &tolerances, t)).collect();
-    let schemes = count_schemes(&prepared);
-    let spans = Spans { prepared, schemes, ..spans };
+    let choice = choose(&count, choose_from, |asked| {
+        asked.par_iter().map(|&t| choose_one(scene, &lighting, &tolerances, t)).collect()
+    });
     let t2 = Instant::now();
-    let total = spans.pixel.len();
-    let mut sorted = [vec![0.0; total], vec![0.0; total], vec![0.0; total]];
+    let scenes = prepare_scenes(scene, &lighting);
+    let mut planes = background(pixels);
+    // Eight bands: enough for rayon to balance two to four threads, few enough that each
+    // band's lazily prepared triangles (a cache per band) are rarely prepared twice.
+    let band = pixels.div_ceil(8).max(1);
     {
-        // Groups of whole triangles of about 4096 samples, each writing its own range.
-        let mut groups = Vec::new();
-        let [r, g, b] = &mut sorted;
-        let (mut r, mut g, mut b) = (Some(&mut r[..]), Some(&mut g[..]), Some(&mut b[..]));
-        let mut k0 = 0;
-        while k0 < spans.visible.len() {
-            let mut k1 = k0 + 1;
-            while k1 < spans.visible.len() && spans.start[k1] - spans.start[k0] < 4096 {
-                k1 += 1;
-            }
-            let len = spans.start[k1] - spans.start[k0];
-            let (r0, r1) = r.take().unwrap().split_at_mut(len);
-            let (g0, g1) = g.take().unwrap().split_at_mut(len);
-            let (b0, b1) = b.take().unwrap().split_at_mut(len);
-            (r, g, b) = (Some(r1), Some(g1), Some(b1));
-            groups.push((k0, k1, [r0, g0, b0]));
-            k0 = k1;
-        }
-        groups.into_par_iter().for_each(|(k0, k1, out)| shade_spans(scene, &spans, k0, k1, out));
+        let [r, g, b] = &mut planes;
+        let bands = r.par_chunks_mut(band).zip(g.par_chunks_mut(band)).zip(b.par_chunks_mut(band));
+        bands.enumerate().for_each(|(i, ((r, g), b))| shade_pixels(scene, vis, &choice, &scenes, i * band, [r, g, b]));
     }
-    let planes = scatter(&spans, &sorted, pixels);
     let t3 = Instant::now();
     let mut out = vec![0; pixels * 3];
-    let row = vis.width as usize;
-    out.par_chunks_mut(row * 3 * 16).enumerate().for_each(|(i, bytes)| {
-        let s = i * row * 16;
+    out.par_chunks_mut(band * 3).enumerate().for_each(|(i, bytes)| {
+        let s = i * band;
         let e = s + bytes.len() / 3;
         encode_planes([&planes[0][s..e], &planes[1][s..e], &planes[2][s..e]], bytes);
     });
     let t4 = Instant::now();
-    *stages = Stages { raster: stages.raster, sort: t1 - t0, choose: t2 - t1, shade: t3 - t2, encode: t4 - t3 };
-    (out, spans.schemes)
+    *stages = Stages { raster: stages.raster, group: t1 - t0, choose: t2 - t1, shade: t3 - t2, encode: t4 - t3 };
+    (out, choice.schemes, choice.asked)
 }
 
 /// Largest per-channel difference in codes, and the share of pixels that differ at all.

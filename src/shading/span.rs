@@ -549,69 +549,41 @@ fn interpolate_chunk(p: &PhongShading<'_>, w: [&[f32]; 3], n: [&mut [f32]; 3], q
     }
 }
 
-/// Samples interpolated per block: spans are short (a few pixels per row of a small
-/// triangle), and a loop over zipped slices runs those few samples one at a time; blocks
-/// of eight fixed-size lanes (the tail zero-padded) run even a five-sample span as one
-/// vector step.
-const BLOCK: usize = 8;
-
-/// `s` in a block, zero-padded (`s.len() ≤ BLOCK`).
-#[inline(always)]
-fn pad(s: &[f32]) -> [f32; BLOCK] {
-    if let Ok(a) = <[f32; BLOCK]>::try_from(s) {
-        return a;
-    }
-    let mut b = [0.0; BLOCK];
-    for (d, &v) in b.iter_mut().zip(s) {
-        *d = v;
-    }
-    b
-}
-
-/// The first `d.len() ≤ BLOCK` lanes of `s` into `d`.
-#[inline(always)]
-fn store(d: &mut [f32], s: &[f32; BLOCK]) {
-    if let Ok(d) = <&mut [f32; BLOCK]>::try_from(&mut *d) {
-        *d = *s;
-        return;
-    }
-    for (d, &v) in d.iter_mut().zip(s) {
-        *d = v;
-    }
-}
-
 /// `p = p₀ + w₁·(p₁ − p₀) + w₂·(p₂ − p₀)` per component, exactly the operations of
 /// `Triangle::position_at` (exact at a corner and on a point face); where any component of
 /// that is not finite (an edge overflowed, or NaN input), `w₀·p₀ + w₁·p₁ + w₂·p₂`, as
-/// `position_at`'s cold path. `w₀` is read only there. Zero weights (the padding) give `p₀`.
+/// `position_at`'s cold path. `w₀` is read only there.
 #[inline(always)]
-fn position_block(v: &[Vec3; 3], [w0, w1, w2]: &[[f32; BLOCK]; 3]) -> [[f32; BLOCK]; 3] {
+fn interpolate(v: &[Vec3; 3], w: [&[f32]; 3], out: [&mut [f32]; 3]) {
     let [p0, p1, p2] = *v;
     let (e1, e2) = (p1 - p0, p2 - p0);
-    let mut out = [[0.0; BLOCK]; 3];
-    for i in 0..BLOCK {
-        let (w0, w1, w2) = (w0[i], w1[i], w2[i]);
+    let [ox, oy, oz] = out;
+    let outs = ox.iter_mut().zip(oy.iter_mut()).zip(oz.iter_mut());
+    let weights = w[0].iter().zip(w[1]).zip(w[2]);
+    for (((ox, oy), oz), ((&w0, &w1), &w2)) in outs.zip(weights) {
         let x = p0.x + e1.x * w1 + e2.x * w2;
         let y = p0.y + e1.y * w1 + e2.y * w2;
         let z = p0.z + e1.z * w1 + e2.z * w2;
         let finite = x.is_finite() && y.is_finite() && z.is_finite();
-        out[0][i] = if finite { x } else { p0.x * w0 + p1.x * w1 + p2.x * w2 };
-        out[1][i] = if finite { y } else { p0.y * w0 + p1.y * w1 + p2.y * w2 };
-        out[2][i] = if finite { z } else { p0.z * w0 + p1.z * w1 + p2.z * w2 };
+        *ox = if finite { x } else { p0.x * w0 + p1.x * w1 + p2.x * w2 };
+        *oy = if finite { y } else { p0.y * w0 + p1.y * w1 + p2.y * w2 };
+        *oz = if finite { z } else { p0.z * w0 + p1.z * w1 + p2.z * w2 };
     }
-    out
 }
 
 /// `m = Σ wᵢ·nᵢ`, or `face` where it cancels: `‖m‖² ≤ 10⁻⁸·(|w₀| + |w₁| + |w₂|)²` (or is
 /// infinite), exactly the test of `Triangle::normal_at` on the same operations; a NaN `m`
 /// is kept (the batch then gives NaN, as `at` does). `m` is left unnormalised: the batch
-/// loop normalises every normal anyway. Zero weights (the padding) give `face`.
+/// loop normalises every normal anyway.
 #[inline(always)]
-fn normal_block(normals: &[Vec3; 3], face: Vec3, [w0, w1, w2]: &[[f32; BLOCK]; 3]) -> [[f32; BLOCK]; 3] {
+fn interpolate_normals(normals: &[Vec3; 3], face: Vec3, w: [&[f32]; 3], out: [&mut [f32]; 3]) {
     let [n0, n1, n2] = *normals;
-    let mut out = [[0.0; BLOCK]; 3];
-    for i in 0..BLOCK {
-        let (w0, w1, w2) = (w0[i], w1[i], w2[i]);
+    let [ox, oy, oz] = out;
+    // One fused pass over zipped slices (no indexing, so no bounds checks in the way of
+    // the vectoriser).
+    let outs = ox.iter_mut().zip(oy.iter_mut()).zip(oz.iter_mut());
+    let weights = w[0].iter().zip(w[1]).zip(w[2]);
+    for (((ox, oy), oz), ((&w0, &w1), &w2)) in outs.zip(weights) {
         let x = n0.x * w0 + n1.x * w1 + n2.x * w2;
         let y = n0.y * w0 + n1.y * w1 + n2.y * w2;
         let z = n0.z * w0 + n1.z * w1 + n2.z * w2;
@@ -619,40 +591,10 @@ fn normal_block(normals: &[Vec3; 3], face: Vec3, [w0, w1, w2]: &[[f32; BLOCK]; 3
         let scale = w0.abs() + w1.abs() + w2.abs();
         // `!(a <= b)` rather than `a > b`: NaN keeps `m`.
         let keep = !(len2 <= CANCELLED * scale * scale || len2 == f32::INFINITY);
-        out[0][i] = if keep { x } else { face.x };
-        out[1][i] = if keep { y } else { face.y };
-        out[2][i] = if keep { z } else { face.z };
+        *ox = if keep { x } else { face.x };
+        *oy = if keep { y } else { face.y };
+        *oz = if keep { z } else { face.z };
     }
-    out
-}
-
-/// Runs `block` over the weights `w` a [`BLOCK`] at a time, writing its three outputs to
-/// `out` (all slices of one length, checked by the callers; zipped chunks, so no indexing
-/// can fail).
-#[inline(always)]
-fn blocks(w: [&[f32]; 3], out: [&mut [f32]; 3], block: impl Fn(&[[f32; BLOCK]; 3]) -> [[f32; BLOCK]; 3]) {
-    let [w0, w1, w2] = w;
-    let [ox, oy, oz] = out;
-    let weights = w0.chunks(BLOCK).zip(w1.chunks(BLOCK)).zip(w2.chunks(BLOCK));
-    let outs = ox.chunks_mut(BLOCK).zip(oy.chunks_mut(BLOCK)).zip(oz.chunks_mut(BLOCK));
-    for (((a, b), c), ((x, y), z)) in weights.zip(outs) {
-        let [rx, ry, rz] = block(&[pad(a), pad(b), pad(c)]);
-        store(x, &rx);
-        store(y, &ry);
-        store(z, &rz);
-    }
-}
-
-/// The normals of a span, [`BLOCK`] samples at a time.
-#[inline(always)]
-fn interpolate_normals(normals: &[Vec3; 3], face: Vec3, w: [&[f32]; 3], out: [&mut [f32]; 3]) {
-    blocks(w, out, |w| normal_block(normals, face, w));
-}
-
-/// The positions of a span, [`BLOCK`] samples at a time.
-#[inline(always)]
-fn interpolate(v: &[Vec3; 3], w: [&[f32]; 3], out: [&mut [f32]; 3]) {
-    blocks(w, out, |w| position_block(v, w));
 }
 
 // Hand-worked cases.
