@@ -12,6 +12,9 @@
 //!   needed only for point lights or a [`Viewer::Local`](crate::Viewer); optionally
 //!   per-sample diffuse and specular colours `A_d`, `A_s` ([`SoaRgb`], 1 when not given).
 //! - Output: linear RGB into three `f32` slices ([`SoaRgbMut`]), unclamped, as `shade`.
+//! - A scene shaded by many calls (a renderer's few thousand samples at a time, per
+//!   material) is prepared once with [`PreparedScene`]: the same bits as [`shade`], without
+//!   preparing the lights on every call.
 //! - Any number of lights (tested 1 to 20), directional, point and spot, any mix; infinite
 //!   and local viewers; both lobes; two-sided lighting ([`Lighting::with_two_sided`]);
 //!   every kernel.
