@@ -18,7 +18,7 @@ pub(super) trait Body {
 }
 
 /// What the loop needs from an instruction set. `F` holds `W` f32 lanes, `D` half as many
-/// f64 lanes, `M` a per-lane mask.
+/// f64 lanes, `M` a per-lane mask, `I` `W` i32 lanes (the power kernels' bit arithmetic).
 pub(super) trait Isa: Copy {
     /// f32 vector.
     type F: Copy;
@@ -26,6 +26,8 @@ pub(super) trait Isa: Copy {
     type D: Copy;
     /// Lane mask.
     type M: Copy;
+    /// i32 vector (`W` lanes).
+    type I: Copy;
     /// Lanes per register.
     const W: usize;
 
@@ -77,6 +79,22 @@ pub(super) trait Isa: Copy {
     /// The inverse of `widen`, rounding each lane to f32 once.
     fn narrow(self, d: [Self::D; 2]) -> Self::F;
     fn mul_d(self, a: Self::D, b: Self::D) -> Self::D;
+
+    fn splat_i(self, x: i32) -> Self::I;
+    /// The lanes' bits (`f32::to_bits`).
+    fn to_bits(self, a: Self::F) -> Self::I;
+    /// The inverse of `to_bits`.
+    fn of_bits(self, a: Self::I) -> Self::F;
+    /// Wrapping `a + b`.
+    fn add_i(self, a: Self::I, b: Self::I) -> Self::I;
+    /// Wrapping `a − b`.
+    fn sub_i(self, a: Self::I, b: Self::I) -> Self::I;
+    /// `a >> 23`, arithmetic (the exponent field, sign-extended).
+    fn shr23(self, a: Self::I) -> Self::I;
+    /// `a << 23` (into the exponent field).
+    fn shl23(self, a: Self::I) -> Self::I;
+    /// `a as f32` (exact for `|a| ≤ 2²⁴`).
+    fn to_f32(self, a: Self::I) -> Self::F;
 }
 
 /// Lanes of the portable "instruction set".
@@ -130,6 +148,7 @@ impl<const FMA: bool> Isa for Portable<FMA> {
     type F = [f32; PW];
     type D = [f64; PW / 2];
     type M = [bool; PW];
+    type I = [i32; PW];
     const W: usize = PW;
     const FMA: bool = FMA;
 
@@ -267,6 +286,66 @@ impl<const FMA: bool> Isa for Portable<FMA> {
         let mut r = [0.0; PW / 2];
         for i in 0..PW / 2 {
             r[i] = a[i] * b[i];
+        }
+        r
+    }
+    #[inline(always)]
+    fn splat_i(self, x: i32) -> [i32; PW] {
+        [x; PW]
+    }
+    #[inline(always)]
+    fn to_bits(self, a: [f32; PW]) -> [i32; PW] {
+        let mut r = [0; PW];
+        for i in 0..PW {
+            r[i] = a[i].to_bits() as i32;
+        }
+        r
+    }
+    #[inline(always)]
+    fn of_bits(self, a: [i32; PW]) -> [f32; PW] {
+        let mut r = [0.0; PW];
+        for i in 0..PW {
+            r[i] = f32::from_bits(a[i] as u32);
+        }
+        r
+    }
+    #[inline(always)]
+    fn add_i(self, a: [i32; PW], b: [i32; PW]) -> [i32; PW] {
+        let mut r = [0; PW];
+        for i in 0..PW {
+            r[i] = a[i].wrapping_add(b[i]);
+        }
+        r
+    }
+    #[inline(always)]
+    fn sub_i(self, a: [i32; PW], b: [i32; PW]) -> [i32; PW] {
+        let mut r = [0; PW];
+        for i in 0..PW {
+            r[i] = a[i].wrapping_sub(b[i]);
+        }
+        r
+    }
+    #[inline(always)]
+    fn shr23(self, a: [i32; PW]) -> [i32; PW] {
+        let mut r = [0; PW];
+        for i in 0..PW {
+            r[i] = a[i] >> 23;
+        }
+        r
+    }
+    #[inline(always)]
+    fn shl23(self, a: [i32; PW]) -> [i32; PW] {
+        let mut r = [0; PW];
+        for i in 0..PW {
+            r[i] = a[i] << 23;
+        }
+        r
+    }
+    #[inline(always)]
+    fn to_f32(self, a: [i32; PW]) -> [f32; PW] {
+        let mut r = [0.0; PW];
+        for i in 0..PW {
+            r[i] = a[i] as f32;
         }
         r
     }

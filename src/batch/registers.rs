@@ -23,9 +23,13 @@
 //!   `c^e` by [`PolyWide`] (0.63 ulp, as `powf`);
 //! - each light carries `wa`, `wd`, `ws` (see [`scene`](super::scene)); without albedo the
 //!   sum starts from the ambient term and is the output, so there is no final pass;
-//! - the [`Integer`](crate::power::Integer) and [`IntegerWide`](crate::power::IntegerWide)
-//!   kernels are inlined as vector code (found through the hidden
-//!   [`PowerKernel::shape`]); every other kernel runs its own `pow_block` on the lanes.
+//! - the [`Integer`](crate::power::Integer), [`IntegerWide`](crate::power::IntegerWide),
+//!   [`PolyFast`](crate::power::PolyFast) and [`PolyFine`](crate::power::PolyFine) kernels
+//!   are inlined as vector code (found through the hidden [`PowerKernel::shape`], and
+//!   compiled only for the kernel type's own shape, `PowerKernel::SHAPE_KIND`); the two
+//!   polynomial ones in the same operations and order as their `pow_block`, so with the
+//!   same bits (about 30 and 34 operations per register); every other kernel runs its own
+//!   `pow_block` on the lanes (stored to a 16-lane block and loaded back).
 //!
 //! **The rare cases are not on this path.** A sample goes to the per-sample path
 //! ([`rare`](super::rare), the scalar reference itself) when its normal's `‖N‖²` is not in
@@ -54,6 +58,7 @@ use super::rare;
 use super::scene::{BIG, PREPARED, Prepared, Scene, TINY, Weights, prepare};
 use super::{Samples, Soa3, SoaRgb, SoaRgbMut};
 use crate::Viewer;
+use crate::power::poly::{EXP2_FAST, EXP2_FINE, FRAC_1_SQRT_2_BITS, LOG2_FAST, LOG2_FINE, LOG2_ZERO, MAGIC};
 use crate::power::{PolyWide, PowerKernel, Shape};
 
 /// The largest number of samples per iteration (`W·U`), for the tail's buffers.
@@ -91,6 +96,8 @@ const LARGE_OUT: f32 = 1.267_650_6e30;
 const POW_INTEGER: u8 = 0;
 const POW_INTEGER_WIDE: u8 = 1;
 const POW_OPAQUE: u8 = 2;
+const POW_POLY_FAST: u8 = 3;
+const POW_POLY_FINE: u8 = 4;
 
 /// One light as the loop reads it.
 #[derive(Clone, Copy, Debug)]
@@ -184,12 +191,38 @@ fn by_shape<I: Isa, const U: usize, K: PowerKernel, const A: bool>(
     samples: Samples<'_>,
     out: SoaRgbMut<'_>,
 ) {
-    match kernel.shape() {
-        Shape::Integer { n, below } => run::<I, U, K, POW_INTEGER, A>(isa, scene, kernel, (n, below), samples, out),
-        Shape::IntegerWide { n, below } => {
-            run::<I, U, K, POW_INTEGER_WIDE, A>(isa, scene, kernel, (n, below), samples, out);
-        }
-        _ => run::<I, U, K, POW_OPAQUE, A>(isa, scene, kernel, (0, 0.0), samples, out),
+    // The kernel's kind is a constant of its type: each kernel type compiles the loop for its
+    // own shape and the opaque fallback only (the `Kernel` enum, for all of them).
+    let opaque = (0, 0.0);
+    match K::SHAPE_KIND {
+        Shape::KIND_OPAQUE => run::<I, U, K, POW_OPAQUE, A>(isa, scene, kernel, opaque, samples, out),
+        Shape::KIND_INTEGER => match kernel.shape() {
+            Shape::Integer { n, below } => run::<I, U, K, POW_INTEGER, A>(isa, scene, kernel, (n, below), samples, out),
+            _ => run::<I, U, K, POW_OPAQUE, A>(isa, scene, kernel, opaque, samples, out),
+        },
+        Shape::KIND_INTEGER_WIDE => match kernel.shape() {
+            Shape::IntegerWide { n, below } => {
+                run::<I, U, K, POW_INTEGER_WIDE, A>(isa, scene, kernel, (n, below), samples, out);
+            }
+            _ => run::<I, U, K, POW_OPAQUE, A>(isa, scene, kernel, opaque, samples, out),
+        },
+        Shape::KIND_POLY_FAST => match kernel.shape() {
+            Shape::PolyFast { n } => run::<I, U, K, POW_POLY_FAST, A>(isa, scene, kernel, (0, n), samples, out),
+            _ => run::<I, U, K, POW_OPAQUE, A>(isa, scene, kernel, opaque, samples, out),
+        },
+        Shape::KIND_POLY_FINE => match kernel.shape() {
+            Shape::PolyFine { n } => run::<I, U, K, POW_POLY_FINE, A>(isa, scene, kernel, (0, n), samples, out),
+            _ => run::<I, U, K, POW_OPAQUE, A>(isa, scene, kernel, opaque, samples, out),
+        },
+        _ => match kernel.shape() {
+            Shape::Integer { n, below } => run::<I, U, K, POW_INTEGER, A>(isa, scene, kernel, (n, below), samples, out),
+            Shape::IntegerWide { n, below } => {
+                run::<I, U, K, POW_INTEGER_WIDE, A>(isa, scene, kernel, (n, below), samples, out);
+            }
+            Shape::PolyFast { n } => run::<I, U, K, POW_POLY_FAST, A>(isa, scene, kernel, (0, n), samples, out),
+            Shape::PolyFine { n } => run::<I, U, K, POW_POLY_FINE, A>(isa, scene, kernel, (0, n), samples, out),
+            Shape::Opaque => run::<I, U, K, POW_OPAQUE, A>(isa, scene, kernel, opaque, samples, out),
+        },
     }
 }
 
@@ -272,7 +305,63 @@ fn opaque<I: Isa, const U: usize, K: PowerKernel>(isa: I, kernel: &K, x: [I::F; 
     r
 }
 
-/// `clamp(x, 0, 1)^n` for the kernel selected by `P` (finite `x`).
+/// `a·b + c` as the power kernels' `mad::<FMA>` computes it: fused where the loop's
+/// multiply-adds are (`I::FMA`) and `std` provides `mul_add` to the kernels' block code,
+/// else a product and a sum, so that [`poly`] gives the bits of `pow_block` on every loop
+/// and in every feature set.
+#[inline(always)]
+fn mad<I: Isa>(isa: I, a: I::F, b: I::F, c: I::F) -> I::F {
+    if cfg!(feature = "std") { isa.fmadd(a, b, c) } else { isa.add(isa.mul(a, b), c) }
+}
+
+/// Horner's scheme `c₀ + t·(c₁ + t·(c₂ + …))` in the order of the kernels' `horner`.
+#[inline(always)]
+fn horner<I: Isa, const N: usize>(isa: I, c: &[f32; N], t: I::F) -> I::F {
+    let mut r = isa.splat(c[N - 1]);
+    let mut i = N - 1;
+    while i > 0 {
+        i -= 1;
+        r = mad(isa, r, t, isa.splat(c[i]));
+    }
+    r
+}
+
+/// [`PolyFast`](crate::power::PolyFast) / [`PolyFine`](crate::power::PolyFine)'s
+/// `clamp(x, 0, 1)^n = exp2(n·log2 x)` in registers, the same operations in the same order
+/// as their `pow_block` (see `src/power/poly.rs` for the reduction), so the same bits for
+/// every finite `x` (`tests/batch_register_kernels.rs` checks it on every loop):
+/// `log2` from the bit split `x = 2^e·(1 + u)` and a degree-`L` polynomial, `exp2` from
+/// `2^k` built in the exponent field and a degree-`E` polynomial; about 30 operations per
+/// register for [`PolyFast`](crate::power::PolyFast), 34 for
+/// [`PolyFine`](crate::power::PolyFine), integer ones included.
+///
+/// `max`/`min` clamp where the kernels call `f32::clamp`: they differ only for NaN (not on
+/// this path) and in the sign of a zero, which `x > 0` and `2^(±0)` do not see.
+#[inline(always)]
+fn poly<I: Isa, const L: usize, const E: usize>(isa: I, n: f32, lp: &[f32; L], ep: &[f32; E], x: I::F) -> I::F {
+    let zero = isa.splat(0.0);
+    let one = isa.splat(1.0);
+    let x = isa.min(isa.max(x, zero), one);
+    // log2: e = (bits − bits(1/√2)) >> 23 (arithmetic), m = bits − (e << 23), u = m − 1.
+    let bits = isa.to_bits(x);
+    let e = isa.shr23(isa.sub_i(bits, isa.splat_i(FRAC_1_SQRT_2_BITS as i32)));
+    let u = isa.sub(isa.of_bits(isa.sub_i(bits, isa.shl23(e))), one);
+    let l = mad(isa, u, horner(isa, lp, u), isa.to_f32(e));
+    let l = isa.select(isa.gt(x, zero), l, isa.splat(LOG2_ZERO));
+    let y = isa.mul(isa.splat(n), l);
+    // exp2 for y ≤ 0: k = round(y) through 1.5·2²³, f = y − k, 2^k in the exponent field.
+    let yc = isa.min(isa.max(y, isa.splat(-126.0)), zero);
+    let t = isa.add(yc, isa.splat(MAGIC));
+    let k = isa.sub(t, isa.splat(MAGIC));
+    let f = isa.sub(yc, k);
+    let q = mad(isa, f, horner(isa, ep, f), one);
+    let kb = isa.sub_i(isa.to_bits(t), isa.splat_i(MAGIC.to_bits() as i32));
+    let scale = isa.of_bits(isa.shl23(isa.add_i(kb, isa.splat_i(127))));
+    isa.keep(isa.ge(y, isa.splat(-126.0)), isa.mul(q, scale))
+}
+
+/// `clamp(x, 0, 1)^n` for the kernel selected by `P` (finite `x`); `pw` is `(n, below)` for
+/// the integer kernels, `(0, n)` for the polynomial ones.
 #[inline(always)]
 fn pow<I: Isa, const U: usize, K: PowerKernel, const P: u8>(
     isa: I,
@@ -282,6 +371,17 @@ fn pow<I: Isa, const U: usize, K: PowerKernel, const P: u8>(
 ) -> [I::F; U] {
     if P == POW_OPAQUE {
         return opaque::<I, U, K>(isa, kernel, x);
+    }
+    if P == POW_POLY_FAST || P == POW_POLY_FINE {
+        let mut r = x;
+        for u in 0..U {
+            r[u] = if P == POW_POLY_FAST {
+                poly::<I, 5, 3>(isa, below, &LOG2_FAST, &EXP2_FAST, x[u])
+            } else {
+                poly::<I, 6, 5>(isa, below, &LOG2_FINE, &EXP2_FINE, x[u])
+            };
+        }
+        return r;
     }
     // Clamp and flush in one: x ≥ below (> 0 for n > 0) → min(x, 1), else 0. For n = 0,
     // below = 0 and the result is 1 whatever the base.

@@ -1,7 +1,9 @@
 //! [`Isa`] for the two x86-64 levels the hand-written loop is written for: AVX-512
 //! (`pulp::x86::V4`, 16 lanes) and AVX2 + FMA (`pulp::x86::V3`, 8 lanes).
 
-use core::arch::x86_64::{__m256, __m256d, __m512, __m512d, __mmask16, _CMP_GE_OQ, _CMP_GT_OQ, _CMP_LE_OQ, _CMP_LT_OQ};
+use core::arch::x86_64::{
+    __m256, __m256d, __m256i, __m512, __m512d, __m512i, __mmask16, _CMP_GE_OQ, _CMP_GT_OQ, _CMP_LE_OQ, _CMP_LT_OQ,
+};
 
 use pulp::bytemuck::cast;
 use pulp::x86::{V3, V4};
@@ -23,6 +25,7 @@ impl Isa for V4 {
     type F = __m512;
     type D = __m512d;
     type M = __mmask16;
+    type I = __m512i;
     const W: usize = 16;
     const FMA: bool = true;
 
@@ -138,12 +141,45 @@ impl Isa for V4 {
     fn mul_d(self, a: __m512d, b: __m512d) -> __m512d {
         self.avx512f._mm512_mul_pd(a, b)
     }
+    #[inline(always)]
+    fn splat_i(self, x: i32) -> __m512i {
+        self.avx512f._mm512_set1_epi32(x)
+    }
+    #[inline(always)]
+    fn to_bits(self, a: __m512) -> __m512i {
+        self.avx512f._mm512_castps_si512(a)
+    }
+    #[inline(always)]
+    fn of_bits(self, a: __m512i) -> __m512 {
+        self.avx512f._mm512_castsi512_ps(a)
+    }
+    #[inline(always)]
+    fn add_i(self, a: __m512i, b: __m512i) -> __m512i {
+        self.avx512f._mm512_add_epi32(a, b)
+    }
+    #[inline(always)]
+    fn sub_i(self, a: __m512i, b: __m512i) -> __m512i {
+        self.avx512f._mm512_sub_epi32(a, b)
+    }
+    #[inline(always)]
+    fn shr23(self, a: __m512i) -> __m512i {
+        self.avx512f._mm512_srai_epi32::<23>(a)
+    }
+    #[inline(always)]
+    fn shl23(self, a: __m512i) -> __m512i {
+        self.avx512f._mm512_slli_epi32::<23>(a)
+    }
+    #[inline(always)]
+    fn to_f32(self, a: __m512i) -> __m512 {
+        self.avx512f._mm512_cvtepi32_ps(a)
+    }
 }
 
 impl Isa for V3 {
     type F = __m256;
     type D = __m256d;
     type M = __m256;
+    type I = __m256i;
     const W: usize = 8;
     const FMA: bool = true;
 
@@ -256,5 +292,37 @@ impl Isa for V3 {
     #[inline(always)]
     fn mul_d(self, a: __m256d, b: __m256d) -> __m256d {
         self.avx._mm256_mul_pd(a, b)
+    }
+    #[inline(always)]
+    fn splat_i(self, x: i32) -> __m256i {
+        self.avx._mm256_set1_epi32(x)
+    }
+    #[inline(always)]
+    fn to_bits(self, a: __m256) -> __m256i {
+        self.avx._mm256_castps_si256(a)
+    }
+    #[inline(always)]
+    fn of_bits(self, a: __m256i) -> __m256 {
+        self.avx._mm256_castsi256_ps(a)
+    }
+    #[inline(always)]
+    fn add_i(self, a: __m256i, b: __m256i) -> __m256i {
+        self.avx2._mm256_add_epi32(a, b)
+    }
+    #[inline(always)]
+    fn sub_i(self, a: __m256i, b: __m256i) -> __m256i {
+        self.avx2._mm256_sub_epi32(a, b)
+    }
+    #[inline(always)]
+    fn shr23(self, a: __m256i) -> __m256i {
+        self.avx2._mm256_srai_epi32::<23>(a)
+    }
+    #[inline(always)]
+    fn shl23(self, a: __m256i) -> __m256i {
+        self.avx2._mm256_slli_epi32::<23>(a)
+    }
+    #[inline(always)]
+    fn to_f32(self, a: __m256i) -> __m256 {
+        self.avx._mm256_cvtepi32_ps(a)
     }
 }

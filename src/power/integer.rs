@@ -117,6 +117,7 @@ impl PowerKernel for Integer {
     fn shape(&self) -> Shape {
         Shape::Integer { n: self.n, below: self.below }
     }
+    const SHAPE_KIND: u8 = Shape::KIND_INTEGER;
 }
 
 /// `clamp(x, 0, 1)^n` by repeated squaring in f64, rounded once to f32, for integer
@@ -195,6 +196,7 @@ impl PowerKernel for IntegerWide {
     fn shape(&self) -> Shape {
         Shape::IntegerWide { n: self.n, below: self.below }
     }
+    const SHAPE_KIND: u8 = Shape::KIND_INTEGER_WIDE;
 }
 
 #[cfg(test)]

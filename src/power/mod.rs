@@ -58,7 +58,7 @@
 
 mod exact;
 mod integer;
-mod poly;
+pub(crate) mod poly;
 mod precision;
 mod schlick;
 pub(crate) mod shade_with;
@@ -122,6 +122,12 @@ pub trait PowerKernel: Copy + core::fmt::Debug {
     fn shape(&self) -> Shape {
         Shape::Opaque
     }
+
+    /// Which [`Shape`] variant [`shape`](PowerKernel::shape) returns, known at compile time
+    /// (one of the `Shape::KIND_*` values), so that the batch path compiles its loop only for
+    /// that one (and [`Shape::Opaque`]): an implementation detail, like `shape`.
+    #[doc(hidden)]
+    const SHAPE_KIND: u8 = Shape::KIND_OPAQUE;
 }
 
 /// A kernel's computation in a form the batch path can inline into explicit vector code
@@ -143,8 +149,33 @@ pub enum Shape {
         /// Bases below this give results that round to 0 in f32.
         below: f32,
     },
+    /// `exp2(n·log2 x)` with [`PolyFast`]'s polynomials, as its `pow_block` computes it.
+    PolyFast {
+        /// The exponent.
+        n: f32,
+    },
+    /// `exp2(n·log2 x)` with [`PolyFine`]'s polynomials, as its `pow_block` computes it.
+    PolyFine {
+        /// The exponent.
+        n: f32,
+    },
     /// Only [`PowerKernel::pow_block`] knows.
     Opaque,
+}
+
+impl Shape {
+    /// [`PowerKernel::SHAPE_KIND`]: always [`Shape::Opaque`].
+    pub const KIND_OPAQUE: u8 = 0;
+    /// Always [`Shape::Integer`].
+    pub const KIND_INTEGER: u8 = 1;
+    /// Always [`Shape::IntegerWide`].
+    pub const KIND_INTEGER_WIDE: u8 = 2;
+    /// Always [`Shape::PolyFast`].
+    pub const KIND_POLY_FAST: u8 = 3;
+    /// Always [`Shape::PolyFine`].
+    pub const KIND_POLY_FINE: u8 = 4;
+    /// Any variant, decided per value (the [`Kernel`] enum).
+    pub const KIND_ANY: u8 = 5;
 }
 
 /// `a·b + c`, fused when `FMA` (and `std`, which provides `mul_add`) is on.

@@ -16,26 +16,27 @@
 //! error is about `ε_exp + ln 2·|n·log2 x|·ε_log`: it grows with `|y| = |n·log2 x|`, i.e.
 //! towards small results, which is why it is stated with the `2⁻¹⁴` floor (`|y| ≤ 14`).
 
-use super::{LANES, PowerKernel, clamp_unit, horner, horner64, mad, mad64, sanitize_exponent};
+use super::{LANES, PowerKernel, Shape, clamp_unit, horner, horner64, mad, mad64, sanitize_exponent};
 
 /// Bits of `1/√2` in f32: the centre of the reduction.
-const FRAC_1_SQRT_2_BITS: u32 = 0x3f35_04f3;
+pub(crate) const FRAC_1_SQRT_2_BITS: u32 = 0x3f35_04f3;
 /// `1.5·2²³`: `y + MAGIC` rounds `y` to an integer held in the low mantissa bits.
-const MAGIC: f32 = 12_582_912.0;
+pub(crate) const MAGIC: f32 = 12_582_912.0;
 /// `1.5·2⁵²`, the same for f64.
 const MAGIC64: f64 = 6_755_399_441_055_744.0;
 /// `log2 x` used for `x = 0`: far enough below that `n·log2 x` underflows for any `n > 0`,
 /// and `0·(−1e30) = 0` keeps `0^0 = 1`.
-const LOG2_ZERO: f32 = -1.0e30;
+pub(crate) const LOG2_ZERO: f32 = -1.0e30;
 
 /// `P(u) ≈ log2(1+u)/u`, degree 4 (`log2` of degree 5): 5.6e-5 relative on the interval.
-const LOG2_FAST: [f32; 5] = [1.442_640_5, -0.720_629_2, 0.485_737_85, -0.389_675_23, 0.250_287_85];
+pub(crate) const LOG2_FAST: [f32; 5] = [1.442_640_5, -0.720_629_2, 0.485_737_85, -0.389_675_23, 0.250_287_85];
 /// `R(f) ≈ (2^f − 1)/f`, degree 2 (`exp2` of degree 3): 2.0e-4 relative on `[−½, ½]`.
-const EXP2_FAST: [f32; 3] = [core::f32::consts::LN_2, 0.242_035_33, 0.055_754_65];
+pub(crate) const EXP2_FAST: [f32; 3] = [core::f32::consts::LN_2, 0.242_035_33, 0.055_754_65];
 /// `P(u)`, degree 5 (`log2` of degree 6): 8.3e-6 relative.
-const LOG2_FINE: [f32; 6] = [1.442_700_4, -0.721_195_75, 0.479_925_57, -0.366_925_77, 0.316_898_2, -0.202_289_26];
+pub(crate) const LOG2_FINE: [f32; 6] =
+    [1.442_700_4, -0.721_195_75, 0.479_925_57, -0.366_925_77, 0.316_898_2, -0.202_289_26];
 /// `R(f)`, degree 4 (`exp2` of degree 5): 2.0e-7 relative.
-pub(super) const EXP2_FINE: [f32; 5] =
+pub(crate) const EXP2_FINE: [f32; 5] =
     [core::f32::consts::LN_2, 0.240_223_5, 0.055_503_81, 0.009_666_369, 0.001_338_130_3];
 /// `P(u)` in f64, degree 11 (`log2` of degree 12): 1.2e-10 relative.
 const LOG2_WIDE: [f64; 12] = [
@@ -176,6 +177,11 @@ impl PowerKernel for PolyFast {
             *x = pow_f32::<FMA, 5, 3>(*x, self.n, &LOG2_FAST, &EXP2_FAST);
         }
     }
+    #[inline]
+    fn shape(&self) -> Shape {
+        Shape::PolyFast { n: self.n }
+    }
+    const SHAPE_KIND: u8 = Shape::KIND_POLY_FAST;
 }
 
 /// `x^n ≈ exp2(n·log2 x)`, `log2` of degree 6 and `exp2` of degree 5: the fine level.
@@ -228,6 +234,11 @@ impl PowerKernel for PolyFine {
             *x = pow_f32::<FMA, 6, 5>(*x, self.n, &LOG2_FINE, &EXP2_FINE);
         }
     }
+    #[inline]
+    fn shape(&self) -> Shape {
+        Shape::PolyFine { n: self.n }
+    }
+    const SHAPE_KIND: u8 = Shape::KIND_POLY_FINE;
 }
 
 /// `x^n` via f64 `exp2(n·log2 x)`: the f32-reference level for any exponent.

@@ -185,9 +185,12 @@ impl PowerKernel for Kernel {
         match self {
             Kernel::IntegerWide(k) => k.shape(),
             Kernel::Integer(k) => k.shape(),
+            Kernel::PolyFast(k) => k.shape(),
+            Kernel::PolyFine(k) => k.shape(),
             _ => super::Shape::Opaque,
         }
     }
+    const SHAPE_KIND: u8 = super::Shape::KIND_ANY;
 }
 
 /// What the shaded result is written to, which fixes how accurate the power must be.
