@@ -39,8 +39,8 @@
 //! exceeds [`BIG`] = 2³⁰; when a decision's value is within 2⁻²⁰ of its threshold (`N̂·V`
 //! for two-sided lighting, `N̂·L` for the highlight's gate, a spot's `c − cos(cutoff)`:
 //! there the two paths' rounding could decide apart); for a back-facing sample of a scene
-//! with a back material; and, with albedo, when an output channel is not below 2¹⁰⁰ in
-//! magnitude. A whole scene outside [`Scene::ordinary`]'s range goes there too. In the range
+//! with a back material; and, with albedo, when the sum of the output channels' magnitudes
+//! is not below 2¹⁰⁰ (so every channel is below it; NaN and ∞ fail the test). A whole scene outside [`Scene::ordinary`]'s range goes there too. In the range
 //! kept, every value is finite and no product can overflow, on this path or the scalar one,
 //! so the two agree in class and differ only by rounding (the bound in the
 //! [batch docs](super)).
@@ -192,27 +192,28 @@ fn by_shape<I: Isa, const U: usize, K: PowerKernel, const A: bool>(
     out: SoaRgbMut<'_>,
 ) {
     // The kernel's kind is a constant of its type: each kernel type compiles the loop for its
-    // own shape and the opaque fallback only (the `Kernel` enum, for all of them).
+    // own shape only (the `Kernel` enum, for all of them); a shape that contradicts the kind
+    // (not one of this crate's kernels) takes the scalar path rather than a second loop.
     let opaque = (0, 0.0);
     match K::SHAPE_KIND {
         Shape::KIND_OPAQUE => run::<I, U, K, POW_OPAQUE, A>(isa, scene, kernel, opaque, samples, out),
         Shape::KIND_INTEGER => match kernel.shape() {
             Shape::Integer { n, below } => run::<I, U, K, POW_INTEGER, A>(isa, scene, kernel, (n, below), samples, out),
-            _ => run::<I, U, K, POW_OPAQUE, A>(isa, scene, kernel, opaque, samples, out),
+            _ => mismatch(scene, kernel, samples, out),
         },
         Shape::KIND_INTEGER_WIDE => match kernel.shape() {
             Shape::IntegerWide { n, below } => {
                 run::<I, U, K, POW_INTEGER_WIDE, A>(isa, scene, kernel, (n, below), samples, out);
             }
-            _ => run::<I, U, K, POW_OPAQUE, A>(isa, scene, kernel, opaque, samples, out),
+            _ => mismatch(scene, kernel, samples, out),
         },
         Shape::KIND_POLY_FAST => match kernel.shape() {
             Shape::PolyFast { n } => run::<I, U, K, POW_POLY_FAST, A>(isa, scene, kernel, (0, n), samples, out),
-            _ => run::<I, U, K, POW_OPAQUE, A>(isa, scene, kernel, opaque, samples, out),
+            _ => mismatch(scene, kernel, samples, out),
         },
         Shape::KIND_POLY_FINE => match kernel.shape() {
             Shape::PolyFine { n } => run::<I, U, K, POW_POLY_FINE, A>(isa, scene, kernel, (0, n), samples, out),
-            _ => run::<I, U, K, POW_OPAQUE, A>(isa, scene, kernel, opaque, samples, out),
+            _ => mismatch(scene, kernel, samples, out),
         },
         _ => match kernel.shape() {
             Shape::Integer { n, below } => run::<I, U, K, POW_INTEGER, A>(isa, scene, kernel, (n, below), samples, out),
@@ -224,6 +225,12 @@ fn by_shape<I: Isa, const U: usize, K: PowerKernel, const A: bool>(
             Shape::Opaque => run::<I, U, K, POW_OPAQUE, A>(isa, scene, kernel, opaque, samples, out),
         },
     }
+}
+
+/// A kernel whose `shape` contradicts its `SHAPE_KIND`: every sample by the scalar path.
+#[cold]
+fn mismatch<K: PowerKernel>(scene: &Scene<'_>, kernel: &K, samples: Samples<'_>, mut out: SoaRgbMut<'_>) {
+    rare::all(scene, kernel, &samples, &mut out);
 }
 
 /// `x·d` summed over three components, `d` broadcast.
@@ -412,19 +419,19 @@ fn pow<I: Isa, const U: usize, K: PowerKernel, const P: u8>(
 struct Regs<I: Isa, const U: usize> {
     n: [[I::F; U]; 3],
     p: [[I::F; U]; 3],
-    albedo: [[[I::F; U]; 3]; 2],
 }
 
 /// Shades `U` registers of samples: the RGB registers, and per register a mask of the lanes
 /// this loop kept (see the module docs); the other lanes hold garbage and are redone by the
 /// caller. Each lane's result depends on that lane's inputs alone.
 #[inline(always)]
-fn block<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool>(
+fn block<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool, const S: bool>(
     isa: I,
     ctx: &Ctx<'_>,
     scene: &Scene<'_>,
     kernel: &K,
     r: &Regs<I, U>,
+    albedo: ([Option<SoaRgb<'_>>; 2], usize),
 ) -> ([[I::F; U]; 3], [u32; U]) {
     let zero = isa.splat(0.0);
     let one = isa.splat(1.0);
@@ -438,7 +445,7 @@ fn block<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool>(
     }
     // V per lane (a local viewer) or broadcast.
     let mut v = [[isa.splat(ctx.v[0]); U], [isa.splat(ctx.v[1]); U], [isa.splat(ctx.v[2]); U]];
-    if let Some(eye) = ctx.eye {
+    if !S && let Some(eye) = ctx.eye {
         for u in 0..U {
             let d = [
                 isa.sub(isa.splat(eye[0]), r.p[0][u]),
@@ -455,12 +462,12 @@ fn block<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool>(
     }
     let v_at = |u: usize| [v[0][u], v[1][u], v[2][u]];
     let mut ndv = [zero; U];
-    if ctx.two_sided || (ctx.specular_on && ctx.phong) {
+    if (!S && ctx.two_sided) || (ctx.specular_on && ctx.phong) {
         for u in 0..U {
             ndv[u] = isa.mul(dot3(isa, [nx[u], ny[u], nz[u]], v_at(u)), inv[u]);
         }
     }
-    if ctx.two_sided {
+    if !S && ctx.two_sided {
         for u in 0..U {
             // The side is the sign of N̂·V, folded into 1/‖N‖ (so into every N̂·X below).
             let back = isa.lt(ndv[u], zero);
@@ -479,7 +486,7 @@ fn block<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool>(
     let mut spec = [[zero; U]; 3];
     let mut lamb = [[zero; U]; 3];
     let mut extra = [None; 1];
-    let count = ctx.lamps.len() + ctx.more.len();
+    let count = if S { ctx.lamps.len() } else { ctx.lamps.len() + ctx.more.len() };
     for idx in 0..count {
         let lp = if idx < ctx.lamps.len() {
             ctx.lamps[idx]
@@ -494,8 +501,8 @@ fn block<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool>(
         let mut base = [zero; U];
         // The per-sample factor (attenuation × spot), where there is one.
         let mut f = [one; U];
-        let per_sample_f = lp.att.is_some() || lp.spot.is_some();
-        if lp.point {
+        let per_sample_f = !S && (lp.att.is_some() || lp.spot.is_some());
+        if !S && lp.point {
             let mut l = [[zero; U]; 3];
             for u in 0..U {
                 let d = [
@@ -582,7 +589,7 @@ fn block<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool>(
             for ch in 0..3 {
                 diff[ch][u] = isa.fmadd(isa.splat(wd[ch]), c, diff[ch][u]);
             }
-            if ctx.light_ambient {
+            if !S && ctx.light_ambient {
                 // Not gated by N·L (OpenGL: a light's ambient term has no N·L factor).
                 for ch in 0..3 {
                     lamb[ch][u] = isa.fmadd(isa.splat(wa[ch]), f[u], lamb[ch][u]);
@@ -608,19 +615,44 @@ fn block<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool>(
         }
     }
     let mut o = diff;
-    for c in 0..3 {
-        for u in 0..U {
-            if ctx.light_ambient {
+    for u in 0..U {
+        for c in 0..3 {
+            if A {
+                // The albedo is loaded here, after the light loop, not with the normals: that
+                // kept 12 registers live through it and spilled the sums (`perf annotate`).
+                // A colour not given is 1: `fma(s, 1, x) = s + x`, the same bits.
+                let i = albedo.1 + u * I::W;
+                let d = match albedo.0[0] {
+                    Some(a) => isa.fmadd(diff[c][u], isa.load(&channel(a, c)[i..]), amb[c][u]),
+                    None => isa.add(diff[c][u], amb[c][u]),
+                };
+                let s = match albedo.0[1] {
+                    Some(a) => isa.fmadd(spec[c][u], isa.load(&channel(a, c)[i..]), d),
+                    None => isa.add(spec[c][u], d),
+                };
+                o[c][u] = if !S && ctx.light_ambient { isa.add(s, lamb[c][u]) } else { s };
+            } else if !S && ctx.light_ambient {
                 o[c][u] = isa.add(o[c][u], lamb[c][u]);
             }
-            if A {
-                let s = isa.fmadd(spec[c][u], r.albedo[1][c][u], isa.fmadd(diff[c][u], r.albedo[0][c][u], amb[c][u]));
-                o[c][u] = if ctx.light_ambient { isa.add(s, lamb[c][u]) } else { s };
-                fine[u] &= isa.bits(isa.lt(isa.abs(o[c][u]), isa.splat(LARGE_OUT)));
-            }
+        }
+        if A {
+            // One test for the three channels: |r| + |g| + |b| (rounded up or down, never
+            // below the largest of the three; NaN and ∞ fail it) below LARGE_OUT.
+            let m = isa.add(isa.add(isa.abs(o[0][u]), isa.abs(o[1][u])), isa.abs(o[2][u]));
+            fine[u] &= isa.bits(isa.lt(m, isa.splat(LARGE_OUT)));
         }
     }
     (o, fine)
+}
+
+/// Channel `c` (0 red, 1 green, 2 blue) of a colour slice.
+#[inline(always)]
+fn channel(a: SoaRgb<'_>, c: usize) -> &[f32] {
+    match c {
+        0 => a.r,
+        1 => a.g,
+        _ => a.b,
+    }
 }
 
 fn rgb(c: crate::Rgb) -> [f32; 3] {
@@ -634,14 +666,16 @@ fn part<'a>(s: Samples<'a>, out: &'a mut SoaRgbMut<'_>, at: usize, len: usize) -
 }
 
 /// Prepares the lights once, then runs the loop over the whole iterations and the padded tail.
-#[inline(always)]
+// Not `always`: once per call, and unoptimised builds would put every copy's locals in
+// one stack frame.
+#[inline]
 fn run<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool>(
     isa: I,
     scene: &Scene<'_>,
     kernel: &K,
     pw: (u32, f32),
     samples: Samples<'_>,
-    mut out: SoaRgbMut<'_>,
+    out: SoaRgbMut<'_>,
 ) {
     let (eye, v) = match scene.viewer {
         Viewer::Infinite(v) => (None, v),
@@ -682,17 +716,52 @@ fn run<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool>(
         back_material: scene.back_material,
         pw,
     };
+    // Positions the scene does not read (one directional light, an infinite eye) are not
+    // loaded: three streams fewer through the loop.
+    let mut samples = samples;
+    if eye.is_none() && ctx.more.is_empty() && !ctx.lamps.iter().any(|l| l.point) {
+        samples.positions = None;
+    }
+    // The common scene (directional lights only, an infinite eye, one-sided, every light's
+    // H known) gets its own copy of the loop, with the per-sample vectors, factors and
+    // branches of the others compiled out: in the general copy they stayed live across the
+    // light loop and were spilled to the stack (`perf annotate`: the uniform scene ran at
+    // half the speed of the loop written for it alone).
+    let simple = ctx.eye.is_none()
+        && ctx.more.is_empty()
+        && !ctx.two_sided
+        && !ctx.light_ambient
+        && ctx.lamps.iter().all(|l| !l.point && (l.h.is_some() || !ctx.specular_on));
+    if simple {
+        steps::<I, U, K, P, A, true>(isa, &ctx, scene, kernel, samples, out);
+    } else {
+        steps::<I, U, K, P, A, false>(isa, &ctx, scene, kernel, samples, out);
+    }
+}
+
+/// The loop over a slice: the peeled head, whole iterations, the padded tail.
+// Not `always`: once per call, and unoptimised builds would put every copy's locals in
+// one stack frame.
+#[inline]
+fn steps<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool, const S: bool>(
+    isa: I,
+    ctx: &Ctx<'_>,
+    scene: &Scene<'_>,
+    kernel: &K,
+    samples: Samples<'_>,
+    mut out: SoaRgbMut<'_>,
+) {
     let step = I::W * U;
     let total = out.r.len();
     // Slices too long to stay in cache: peel samples until the red output starts on a
     // 64-byte line (the three outputs of one allocation pattern usually share the offset),
     // so that whole-register stores fill whole cache lines on their way to memory.
     let head = if total >= STREAMING { ((16 - (out.r.as_ptr() as usize / 4) % 16) % 16).min(total) } else { 0 };
-    padded::<I, U, K, P, A>(isa, &ctx, scene, kernel, samples, &mut out, 0, head);
+    padded::<I, U, K, P, A, S>(isa, ctx, scene, kernel, samples, &mut out, 0, head);
     let full = head + (total - head) / step * step;
     let (s, o) = part(samples, &mut out, head, full - head);
-    isa.vectorize(Steps::<I, U, K, P, A> { isa, ctx: &ctx, scene, kernel, samples: s, out: o, tail: false });
-    padded::<I, U, K, P, A>(isa, &ctx, scene, kernel, samples, &mut out, full, total - full);
+    isa.vectorize(Steps::<I, U, K, P, A, S> { isa, ctx, scene, kernel, samples: s, out: o, tail: false });
+    padded::<I, U, K, P, A, S>(isa, ctx, scene, kernel, samples, &mut out, full, total - full);
 }
 
 /// The `len < W·U` samples at `at` through the same code, padded with N = +z, position
@@ -700,7 +769,7 @@ fn run<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool>(
 /// the first `len` are).
 #[inline(always)]
 #[allow(clippy::too_many_arguments, reason = "the loop's state")]
-fn padded<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool>(
+fn padded<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool, const S: bool>(
     isa: I,
     ctx: &Ctx<'_>,
     scene: &Scene<'_>,
@@ -734,7 +803,8 @@ fn padded<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool>(
     };
     let [mut rr, mut g, mut b] = [[0.0_f32; MAX_STEP]; 3];
     let o = SoaRgbMut { r: &mut rr[..step], g: &mut g[..step], b: &mut b[..step] };
-    let fine = isa.vectorize(Steps::<I, U, K, P, A> { isa, ctx, scene, kernel, samples: padded, out: o, tail: true });
+    let fine =
+        isa.vectorize(Steps::<I, U, K, P, A, S> { isa, ctx, scene, kernel, samples: padded, out: o, tail: true });
     out.r[r.clone()].copy_from_slice(&rr[..len]);
     out.g[r.clone()].copy_from_slice(&g[..len]);
     out.b[r].copy_from_slice(&b[..len]);
@@ -757,9 +827,9 @@ fn col(a: &[[f32; MAX_STEP]; 3], len: usize) -> SoaRgb<'_> {
 }
 
 /// One call of [`whole_steps`], run by the token's `vectorize` with the features enabled
-/// (everything it calls is `#[inline(always)]`; each `(I, U, K, P, A)` gets one copy of the
+/// (everything it calls is `#[inline(always)]`; each `(I, U, K, P, A, S)` gets one copy of the
 /// loop).
-struct Steps<'a, 'c, 's, 'o, I, const U: usize, K, const P: u8, const A: bool> {
+struct Steps<'a, 'c, 's, 'o, I, const U: usize, K, const P: u8, const A: bool, const S: bool> {
     isa: I,
     ctx: &'a Ctx<'c>,
     scene: &'a Scene<'c>,
@@ -770,22 +840,15 @@ struct Steps<'a, 'c, 's, 'o, I, const U: usize, K, const P: u8, const A: bool> {
     tail: bool,
 }
 
-impl<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool> Body for Steps<'_, '_, '_, '_, I, U, K, P, A> {
+impl<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool, const S: bool> Body
+    for Steps<'_, '_, '_, '_, I, U, K, P, A, S>
+{
     /// For a single iteration (the padded tail): its mask, if any lane was not kept; the
     /// whole-iteration loop redoes its own.
     type Output = Option<[u32; MAX_STEP]>;
     #[inline(always)]
     fn call(self) -> Self::Output {
-        whole_steps::<I, U, K, P, A>(self.isa, self.ctx, self.scene, self.kernel, self.samples, self.out, self.tail)
-    }
-}
-
-/// `W` values of `c` at `i`, or 1 where `c` is not given.
-#[inline(always)]
-fn load_or_one<I: Isa>(isa: I, c: Option<&[f32]>, i: usize) -> I::F {
-    match c {
-        Some(c) => isa.load(&c[i..]),
-        None => isa.splat(1.0),
+        whole_steps::<I, U, K, P, A, S>(self.isa, self.ctx, self.scene, self.kernel, self.samples, self.out, self.tail)
     }
 }
 
@@ -793,7 +856,7 @@ fn load_or_one<I: Isa>(isa: I, c: Option<&[f32]>, i: usize) -> I::F {
 /// path, except for a single iteration (the padded tail), whose mask is returned for the
 /// caller to redo only its real samples.
 #[inline(always)]
-fn whole_steps<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool>(
+fn whole_steps<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool, const S: bool>(
     isa: I,
     ctx: &Ctx<'_>,
     scene: &Scene<'_>,
@@ -812,7 +875,7 @@ fn whole_steps<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: boo
     let mut out = SoaRgbMut { r: &mut out.r[..len], g: &mut out.g[..len], b: &mut out.b[..len] };
     let mut at = 0;
     while at + step <= len {
-        let mut r = Regs::<I, U> { n: [[zero; U]; 3], p: [[zero; U]; 3], albedo: [[[zero; U]; 3]; 2] };
+        let mut r = Regs::<I, U> { n: [[zero; U]; 3], p: [[zero; U]; 3] };
         for u in 0..U {
             let i = at + u * I::W;
             r.n[0][u] = isa.load(&normals.x[i..]);
@@ -823,15 +886,9 @@ fn whole_steps<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: boo
                 r.p[1][u] = isa.load(&p.y[i..]);
                 r.p[2][u] = isa.load(&p.z[i..]);
             }
-            if A {
-                for (a, given) in r.albedo.iter_mut().zip([samples.diffuse, samples.specular]) {
-                    a[0][u] = load_or_one(isa, given.map(|c| c.r), i);
-                    a[1][u] = load_or_one(isa, given.map(|c| c.g), i);
-                    a[2][u] = load_or_one(isa, given.map(|c| c.b), i);
-                }
-            }
         }
-        let (o, fine) = block::<I, U, K, P, A>(isa, ctx, scene, kernel, &r);
+        let (o, fine) =
+            block::<I, U, K, P, A, S>(isa, ctx, scene, kernel, &r, ([samples.diffuse, samples.specular], at));
         for u in 0..U {
             let i = at + u * I::W;
             isa.store(&mut out.r[i..], o[0][u]);
