@@ -732,10 +732,12 @@ fn run<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool>(
         && !ctx.two_sided
         && !ctx.light_ambient
         && ctx.lamps.iter().all(|l| !l.point && (l.h.is_some() || !ctx.specular_on));
-    if simple {
-        steps::<I, U, K, P, A, true>(isa, &ctx, scene, kernel, samples, out);
-    } else {
-        steps::<I, U, K, P, A, false>(isa, &ctx, scene, kernel, samples, out);
+    match K::SHAPE_KIND {
+        // The `Kernel` enum has five shapes already: one copy each (`shade_kernel` and
+        // `shade_at` pass the concrete kernels, which get both).
+        Shape::KIND_ANY => steps::<I, U, K, P, A, false>(isa, &ctx, scene, kernel, samples, out),
+        _ if simple => steps::<I, U, K, P, A, true>(isa, &ctx, scene, kernel, samples, out),
+        _ => steps::<I, U, K, P, A, false>(isa, &ctx, scene, kernel, samples, out),
     }
 }
 
