@@ -22,7 +22,13 @@
 //!   is folded into the light's weights); a spot cone costs a dot product, a compare and its
 //!   `c^e` by [`PolyWide`] (0.63 ulp, as `powf`);
 //! - each light carries `wa`, `wd`, `ws` (see [`scene`](super::scene)); without albedo the
-//!   sum starts from the ambient term and is the output, so there is no final pass;
+//!   sum starts from the ambient term and is the output, so there is no final pass; with
+//!   albedo the diffuse and specular sums are multiplied once per sample after the light
+//!   loop (`fma(Σd, kd', amb)`, then `fma(Σs, ks', ·)`; a colour not given is an add), and
+//!   the albedo is loaded only then;
+//! - the common scene (directional lights with a precomputed `H`, an infinite eye,
+//!   one-sided) runs its own copy of the loop, without the per-sample `V`, `L`, factors and
+//!   branches of the general one, whose state stayed live across the light loop and spilled;
 //! - the [`Integer`](crate::power::Integer), [`IntegerWide`](crate::power::IntegerWide),
 //!   [`PolyFast`](crate::power::PolyFast) and [`PolyFine`](crate::power::PolyFine) kernels
 //!   are inlined as vector code (found through the hidden [`PowerKernel::shape`], and
