@@ -22,10 +22,20 @@
 //!   is folded into the light's weights); a spot cone costs a dot product, a compare and its
 //!   `c^e` by [`PolyWide`] (0.63 ulp, as `powf`);
 //! - each light carries `wa`, `wd`, `ws` (see [`scene`](super::scene)); without albedo the
-//!   sum starts from the ambient term and is the output, so there is no final pass;
-//! - the [`Integer`](crate::power::Integer) and [`IntegerWide`](crate::power::IntegerWide)
-//!   kernels are inlined as vector code (found through the hidden
-//!   [`PowerKernel::shape`]); every other kernel runs its own `pow_block` on the lanes.
+//!   sum starts from the ambient term and is the output, so there is no final pass; with
+//!   albedo the diffuse and specular sums are multiplied once per sample after the light
+//!   loop (`fma(Σd, kd', amb)`, then `fma(Σs, ks', ·)`; a colour not given is an add), and
+//!   the albedo is loaded only then;
+//! - the common scene (directional lights with a precomputed `H`, an infinite eye,
+//!   one-sided) runs its own copy of the loop, without the per-sample `V`, `L`, factors and
+//!   branches of the general one, whose state stayed live across the light loop and spilled;
+//! - the [`Integer`](crate::power::Integer), [`IntegerWide`](crate::power::IntegerWide),
+//!   [`PolyFast`](crate::power::PolyFast) and [`PolyFine`](crate::power::PolyFine) kernels
+//!   are inlined as vector code (found through the hidden [`PowerKernel::shape`], and
+//!   compiled only for the kernel type's own shape, `PowerKernel::SHAPE_KIND`); the two
+//!   polynomial ones in the same operations and order as their `pow_block`, so with the
+//!   same bits (about 30 and 34 operations per register); every other kernel runs its own
+//!   `pow_block` on the lanes (stored to a 16-lane block and loaded back).
 //!
 //! **The rare cases are not on this path.** A sample goes to the per-sample path
 //! ([`rare`](super::rare), the scalar reference itself) when its normal's `‖N‖²` is not in
@@ -35,8 +45,8 @@
 //! exceeds [`BIG`] = 2³⁰; when a decision's value is within 2⁻²⁰ of its threshold (`N̂·V`
 //! for two-sided lighting, `N̂·L` for the highlight's gate, a spot's `c − cos(cutoff)`:
 //! there the two paths' rounding could decide apart); for a back-facing sample of a scene
-//! with a back material; and, with albedo, when an output channel is not below 2¹⁰⁰ in
-//! magnitude. A whole scene outside [`Scene::ordinary`]'s range goes there too. In the range
+//! with a back material; and, with albedo, when the sum of the output channels' magnitudes
+//! is not below 2¹⁰⁰ (so every channel is below it; NaN and ∞ fail the test). A whole scene outside [`Scene::ordinary`]'s range goes there too. In the range
 //! kept, every value is finite and no product can overflow, on this path or the scalar one,
 //! so the two agree in class and differ only by rounding (the bound in the
 //! [batch docs](super)).
@@ -54,6 +64,7 @@ use super::rare;
 use super::scene::{BIG, PREPARED, Prepared, Scene, TINY, Weights, prepare};
 use super::{Samples, Soa3, SoaRgb, SoaRgbMut};
 use crate::Viewer;
+use crate::power::poly::{EXP2_FAST, EXP2_FINE, FRAC_1_SQRT_2_BITS, LOG2_FAST, LOG2_FINE, LOG2_ZERO, MAGIC};
 use crate::power::{PolyWide, PowerKernel, Shape};
 
 /// The largest number of samples per iteration (`W·U`), for the tail's buffers.
@@ -91,6 +102,8 @@ const LARGE_OUT: f32 = 1.267_650_6e30;
 const POW_INTEGER: u8 = 0;
 const POW_INTEGER_WIDE: u8 = 1;
 const POW_OPAQUE: u8 = 2;
+const POW_POLY_FAST: u8 = 3;
+const POW_POLY_FINE: u8 = 4;
 
 /// One light as the loop reads it.
 #[derive(Clone, Copy, Debug)]
@@ -184,13 +197,46 @@ fn by_shape<I: Isa, const U: usize, K: PowerKernel, const A: bool>(
     samples: Samples<'_>,
     out: SoaRgbMut<'_>,
 ) {
-    match kernel.shape() {
-        Shape::Integer { n, below } => run::<I, U, K, POW_INTEGER, A>(isa, scene, kernel, (n, below), samples, out),
-        Shape::IntegerWide { n, below } => {
-            run::<I, U, K, POW_INTEGER_WIDE, A>(isa, scene, kernel, (n, below), samples, out);
-        }
-        _ => run::<I, U, K, POW_OPAQUE, A>(isa, scene, kernel, (0, 0.0), samples, out),
+    // The kernel's kind is a constant of its type: each kernel type compiles the loop for its
+    // own shape only (the `Kernel` enum, for all of them); a shape that contradicts the kind
+    // (not one of this crate's kernels) takes the scalar path rather than a second loop.
+    let opaque = (0, 0.0);
+    match K::SHAPE_KIND {
+        Shape::KIND_OPAQUE => run::<I, U, K, POW_OPAQUE, A>(isa, scene, kernel, opaque, samples, out),
+        Shape::KIND_INTEGER => match kernel.shape() {
+            Shape::Integer { n, below } => run::<I, U, K, POW_INTEGER, A>(isa, scene, kernel, (n, below), samples, out),
+            _ => mismatch(scene, kernel, samples, out),
+        },
+        Shape::KIND_INTEGER_WIDE => match kernel.shape() {
+            Shape::IntegerWide { n, below } => {
+                run::<I, U, K, POW_INTEGER_WIDE, A>(isa, scene, kernel, (n, below), samples, out);
+            }
+            _ => mismatch(scene, kernel, samples, out),
+        },
+        Shape::KIND_POLY_FAST => match kernel.shape() {
+            Shape::PolyFast { n } => run::<I, U, K, POW_POLY_FAST, A>(isa, scene, kernel, (0, n), samples, out),
+            _ => mismatch(scene, kernel, samples, out),
+        },
+        Shape::KIND_POLY_FINE => match kernel.shape() {
+            Shape::PolyFine { n } => run::<I, U, K, POW_POLY_FINE, A>(isa, scene, kernel, (0, n), samples, out),
+            _ => mismatch(scene, kernel, samples, out),
+        },
+        _ => match kernel.shape() {
+            Shape::Integer { n, below } => run::<I, U, K, POW_INTEGER, A>(isa, scene, kernel, (n, below), samples, out),
+            Shape::IntegerWide { n, below } => {
+                run::<I, U, K, POW_INTEGER_WIDE, A>(isa, scene, kernel, (n, below), samples, out);
+            }
+            Shape::PolyFast { n } => run::<I, U, K, POW_POLY_FAST, A>(isa, scene, kernel, (0, n), samples, out),
+            Shape::PolyFine { n } => run::<I, U, K, POW_POLY_FINE, A>(isa, scene, kernel, (0, n), samples, out),
+            Shape::Opaque => run::<I, U, K, POW_OPAQUE, A>(isa, scene, kernel, opaque, samples, out),
+        },
     }
+}
+
+/// A kernel whose `shape` contradicts its `SHAPE_KIND`: every sample by the scalar path.
+#[cold]
+fn mismatch<K: PowerKernel>(scene: &Scene<'_>, kernel: &K, samples: Samples<'_>, mut out: SoaRgbMut<'_>) {
+    rare::all(scene, kernel, &samples, &mut out);
 }
 
 /// `x·d` summed over three components, `d` broadcast.
@@ -272,7 +318,63 @@ fn opaque<I: Isa, const U: usize, K: PowerKernel>(isa: I, kernel: &K, x: [I::F; 
     r
 }
 
-/// `clamp(x, 0, 1)^n` for the kernel selected by `P` (finite `x`).
+/// `a·b + c` as the power kernels' `mad::<FMA>` computes it: fused where the loop's
+/// multiply-adds are (`I::FMA`) and `std` provides `mul_add` to the kernels' block code,
+/// else a product and a sum, so that [`poly`] gives the bits of `pow_block` on every loop
+/// and in every feature set.
+#[inline(always)]
+fn mad<I: Isa>(isa: I, a: I::F, b: I::F, c: I::F) -> I::F {
+    if cfg!(feature = "std") { isa.fmadd(a, b, c) } else { isa.add(isa.mul(a, b), c) }
+}
+
+/// Horner's scheme `c₀ + t·(c₁ + t·(c₂ + …))` in the order of the kernels' `horner`.
+#[inline(always)]
+fn horner<I: Isa, const N: usize>(isa: I, c: &[f32; N], t: I::F) -> I::F {
+    let mut r = isa.splat(c[N - 1]);
+    let mut i = N - 1;
+    while i > 0 {
+        i -= 1;
+        r = mad(isa, r, t, isa.splat(c[i]));
+    }
+    r
+}
+
+/// [`PolyFast`](crate::power::PolyFast) / [`PolyFine`](crate::power::PolyFine)'s
+/// `clamp(x, 0, 1)^n = exp2(n·log2 x)` in registers, the same operations in the same order
+/// as their `pow_block` (see `src/power/poly.rs` for the reduction), so the same bits for
+/// every finite `x` (`tests/batch_register_kernels.rs` checks it on every loop):
+/// `log2` from the bit split `x = 2^e·(1 + u)` and a degree-`L` polynomial, `exp2` from
+/// `2^k` built in the exponent field and a degree-`E` polynomial; about 30 operations per
+/// register for [`PolyFast`](crate::power::PolyFast), 34 for
+/// [`PolyFine`](crate::power::PolyFine), integer ones included.
+///
+/// `max`/`min` clamp where the kernels call `f32::clamp`: they differ only for NaN (not on
+/// this path) and in the sign of a zero, which `x > 0` and `2^(±0)` do not see.
+#[inline(always)]
+fn poly<I: Isa, const L: usize, const E: usize>(isa: I, n: f32, lp: &[f32; L], ep: &[f32; E], x: I::F) -> I::F {
+    let zero = isa.splat(0.0);
+    let one = isa.splat(1.0);
+    let x = isa.min(isa.max(x, zero), one);
+    // log2: e = (bits − bits(1/√2)) >> 23 (arithmetic), m = bits − (e << 23), u = m − 1.
+    let bits = isa.to_bits(x);
+    let e = isa.shr23(isa.sub_i(bits, isa.splat_i(FRAC_1_SQRT_2_BITS as i32)));
+    let u = isa.sub(isa.of_bits(isa.sub_i(bits, isa.shl23(e))), one);
+    let l = mad(isa, u, horner(isa, lp, u), isa.to_f32(e));
+    let l = isa.select(isa.gt(x, zero), l, isa.splat(LOG2_ZERO));
+    let y = isa.mul(isa.splat(n), l);
+    // exp2 for y ≤ 0: k = round(y) through 1.5·2²³, f = y − k, 2^k in the exponent field.
+    let yc = isa.min(isa.max(y, isa.splat(-126.0)), zero);
+    let t = isa.add(yc, isa.splat(MAGIC));
+    let k = isa.sub(t, isa.splat(MAGIC));
+    let f = isa.sub(yc, k);
+    let q = mad(isa, f, horner(isa, ep, f), one);
+    let kb = isa.sub_i(isa.to_bits(t), isa.splat_i(MAGIC.to_bits() as i32));
+    let scale = isa.of_bits(isa.shl23(isa.add_i(kb, isa.splat_i(127))));
+    isa.keep(isa.ge(y, isa.splat(-126.0)), isa.mul(q, scale))
+}
+
+/// `clamp(x, 0, 1)^n` for the kernel selected by `P` (finite `x`); `pw` is `(n, below)` for
+/// the integer kernels, `(0, n)` for the polynomial ones.
 #[inline(always)]
 fn pow<I: Isa, const U: usize, K: PowerKernel, const P: u8>(
     isa: I,
@@ -282,6 +384,17 @@ fn pow<I: Isa, const U: usize, K: PowerKernel, const P: u8>(
 ) -> [I::F; U] {
     if P == POW_OPAQUE {
         return opaque::<I, U, K>(isa, kernel, x);
+    }
+    if P == POW_POLY_FAST || P == POW_POLY_FINE {
+        let mut r = x;
+        for u in 0..U {
+            r[u] = if P == POW_POLY_FAST {
+                poly::<I, 5, 3>(isa, below, &LOG2_FAST, &EXP2_FAST, x[u])
+            } else {
+                poly::<I, 6, 5>(isa, below, &LOG2_FINE, &EXP2_FINE, x[u])
+            };
+        }
+        return r;
     }
     // Clamp and flush in one: x ≥ below (> 0 for n > 0) → min(x, 1), else 0. For n = 0,
     // below = 0 and the result is 1 whatever the base.
@@ -312,19 +425,19 @@ fn pow<I: Isa, const U: usize, K: PowerKernel, const P: u8>(
 struct Regs<I: Isa, const U: usize> {
     n: [[I::F; U]; 3],
     p: [[I::F; U]; 3],
-    albedo: [[[I::F; U]; 3]; 2],
 }
 
 /// Shades `U` registers of samples: the RGB registers, and per register a mask of the lanes
 /// this loop kept (see the module docs); the other lanes hold garbage and are redone by the
 /// caller. Each lane's result depends on that lane's inputs alone.
 #[inline(always)]
-fn block<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool>(
+fn block<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool, const S: bool>(
     isa: I,
     ctx: &Ctx<'_>,
     scene: &Scene<'_>,
     kernel: &K,
     r: &Regs<I, U>,
+    albedo: ([Option<SoaRgb<'_>>; 2], usize),
 ) -> ([[I::F; U]; 3], [u32; U]) {
     let zero = isa.splat(0.0);
     let one = isa.splat(1.0);
@@ -338,7 +451,7 @@ fn block<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool>(
     }
     // V per lane (a local viewer) or broadcast.
     let mut v = [[isa.splat(ctx.v[0]); U], [isa.splat(ctx.v[1]); U], [isa.splat(ctx.v[2]); U]];
-    if let Some(eye) = ctx.eye {
+    if !S && let Some(eye) = ctx.eye {
         for u in 0..U {
             let d = [
                 isa.sub(isa.splat(eye[0]), r.p[0][u]),
@@ -355,12 +468,12 @@ fn block<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool>(
     }
     let v_at = |u: usize| [v[0][u], v[1][u], v[2][u]];
     let mut ndv = [zero; U];
-    if ctx.two_sided || (ctx.specular_on && ctx.phong) {
+    if (!S && ctx.two_sided) || (ctx.specular_on && ctx.phong) {
         for u in 0..U {
             ndv[u] = isa.mul(dot3(isa, [nx[u], ny[u], nz[u]], v_at(u)), inv[u]);
         }
     }
-    if ctx.two_sided {
+    if !S && ctx.two_sided {
         for u in 0..U {
             // The side is the sign of N̂·V, folded into 1/‖N‖ (so into every N̂·X below).
             let back = isa.lt(ndv[u], zero);
@@ -379,7 +492,7 @@ fn block<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool>(
     let mut spec = [[zero; U]; 3];
     let mut lamb = [[zero; U]; 3];
     let mut extra = [None; 1];
-    let count = ctx.lamps.len() + ctx.more.len();
+    let count = if S { ctx.lamps.len() } else { ctx.lamps.len() + ctx.more.len() };
     for idx in 0..count {
         let lp = if idx < ctx.lamps.len() {
             ctx.lamps[idx]
@@ -394,8 +507,8 @@ fn block<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool>(
         let mut base = [zero; U];
         // The per-sample factor (attenuation × spot), where there is one.
         let mut f = [one; U];
-        let per_sample_f = lp.att.is_some() || lp.spot.is_some();
-        if lp.point {
+        let per_sample_f = !S && (lp.att.is_some() || lp.spot.is_some());
+        if !S && lp.point {
             let mut l = [[zero; U]; 3];
             for u in 0..U {
                 let d = [
@@ -482,7 +595,7 @@ fn block<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool>(
             for ch in 0..3 {
                 diff[ch][u] = isa.fmadd(isa.splat(wd[ch]), c, diff[ch][u]);
             }
-            if ctx.light_ambient {
+            if !S && ctx.light_ambient {
                 // Not gated by N·L (OpenGL: a light's ambient term has no N·L factor).
                 for ch in 0..3 {
                     lamb[ch][u] = isa.fmadd(isa.splat(wa[ch]), f[u], lamb[ch][u]);
@@ -508,19 +621,44 @@ fn block<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool>(
         }
     }
     let mut o = diff;
-    for c in 0..3 {
-        for u in 0..U {
-            if ctx.light_ambient {
+    for u in 0..U {
+        for c in 0..3 {
+            if A {
+                // The albedo is loaded here, after the light loop, not with the normals: that
+                // kept 12 registers live through it and spilled the sums (`perf annotate`).
+                // A colour not given is 1: `fma(s, 1, x) = s + x`, the same bits.
+                let i = albedo.1 + u * I::W;
+                let d = match albedo.0[0] {
+                    Some(a) => isa.fmadd(diff[c][u], isa.load(&channel(a, c)[i..]), amb[c][u]),
+                    None => isa.add(diff[c][u], amb[c][u]),
+                };
+                let s = match albedo.0[1] {
+                    Some(a) => isa.fmadd(spec[c][u], isa.load(&channel(a, c)[i..]), d),
+                    None => isa.add(spec[c][u], d),
+                };
+                o[c][u] = if !S && ctx.light_ambient { isa.add(s, lamb[c][u]) } else { s };
+            } else if !S && ctx.light_ambient {
                 o[c][u] = isa.add(o[c][u], lamb[c][u]);
             }
-            if A {
-                let s = isa.fmadd(spec[c][u], r.albedo[1][c][u], isa.fmadd(diff[c][u], r.albedo[0][c][u], amb[c][u]));
-                o[c][u] = if ctx.light_ambient { isa.add(s, lamb[c][u]) } else { s };
-                fine[u] &= isa.bits(isa.lt(isa.abs(o[c][u]), isa.splat(LARGE_OUT)));
-            }
+        }
+        if A {
+            // One test for the three channels: |r| + |g| + |b| (rounded up or down, never
+            // below the largest of the three; NaN and ∞ fail it) below LARGE_OUT.
+            let m = isa.add(isa.add(isa.abs(o[0][u]), isa.abs(o[1][u])), isa.abs(o[2][u]));
+            fine[u] &= isa.bits(isa.lt(m, isa.splat(LARGE_OUT)));
         }
     }
     (o, fine)
+}
+
+/// Channel `c` (0 red, 1 green, 2 blue) of a colour slice.
+#[inline(always)]
+fn channel(a: SoaRgb<'_>, c: usize) -> &[f32] {
+    match c {
+        0 => a.r,
+        1 => a.g,
+        _ => a.b,
+    }
 }
 
 fn rgb(c: crate::Rgb) -> [f32; 3] {
@@ -534,14 +672,16 @@ fn part<'a>(s: Samples<'a>, out: &'a mut SoaRgbMut<'_>, at: usize, len: usize) -
 }
 
 /// Prepares the lights once, then runs the loop over the whole iterations and the padded tail.
-#[inline(always)]
+// Not `always`: once per call, and unoptimised builds would put every copy's locals in
+// one stack frame.
+#[inline]
 fn run<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool>(
     isa: I,
     scene: &Scene<'_>,
     kernel: &K,
     pw: (u32, f32),
     samples: Samples<'_>,
-    mut out: SoaRgbMut<'_>,
+    out: SoaRgbMut<'_>,
 ) {
     let (eye, v) = match scene.viewer {
         Viewer::Infinite(v) => (None, v),
@@ -582,17 +722,54 @@ fn run<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool>(
         back_material: scene.back_material,
         pw,
     };
+    // Positions the scene does not read (one directional light, an infinite eye) are not
+    // loaded: three streams fewer through the loop.
+    let mut samples = samples;
+    if eye.is_none() && ctx.more.is_empty() && !ctx.lamps.iter().any(|l| l.point) {
+        samples.positions = None;
+    }
+    // The common scene (directional lights only, an infinite eye, one-sided, every light's
+    // H known) gets its own copy of the loop, with the per-sample vectors, factors and
+    // branches of the others compiled out: in the general copy they stayed live across the
+    // light loop and were spilled to the stack (`perf annotate`: the uniform scene ran at
+    // half the speed of the loop written for it alone).
+    let simple = ctx.eye.is_none()
+        && ctx.more.is_empty()
+        && !ctx.two_sided
+        && !ctx.light_ambient
+        && ctx.lamps.iter().all(|l| !l.point && (l.h.is_some() || !ctx.specular_on));
+    match K::SHAPE_KIND {
+        // The `Kernel` enum has five shapes already: one copy each (`shade_kernel` and
+        // `shade_at` pass the concrete kernels, which get both).
+        Shape::KIND_ANY => steps::<I, U, K, P, A, false>(isa, &ctx, scene, kernel, samples, out),
+        _ if simple => steps::<I, U, K, P, A, true>(isa, &ctx, scene, kernel, samples, out),
+        _ => steps::<I, U, K, P, A, false>(isa, &ctx, scene, kernel, samples, out),
+    }
+}
+
+/// The loop over a slice: the peeled head, whole iterations, the padded tail.
+// Not `always`: once per call, and unoptimised builds would put every copy's locals in
+// one stack frame.
+#[inline]
+fn steps<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool, const S: bool>(
+    isa: I,
+    ctx: &Ctx<'_>,
+    scene: &Scene<'_>,
+    kernel: &K,
+    samples: Samples<'_>,
+    mut out: SoaRgbMut<'_>,
+) {
     let step = I::W * U;
     let total = out.r.len();
     // Slices too long to stay in cache: peel samples until the red output starts on a
     // 64-byte line (the three outputs of one allocation pattern usually share the offset),
     // so that whole-register stores fill whole cache lines on their way to memory.
     let head = if total >= STREAMING { ((16 - (out.r.as_ptr() as usize / 4) % 16) % 16).min(total) } else { 0 };
-    padded::<I, U, K, P, A>(isa, &ctx, scene, kernel, samples, &mut out, 0, head);
+    padded::<I, U, K, P, A, S>(isa, ctx, scene, kernel, samples, &mut out, 0, head);
     let full = head + (total - head) / step * step;
     let (s, o) = part(samples, &mut out, head, full - head);
-    isa.vectorize(Steps::<I, U, K, P, A> { isa, ctx: &ctx, scene, kernel, samples: s, out: o, tail: false });
-    padded::<I, U, K, P, A>(isa, &ctx, scene, kernel, samples, &mut out, full, total - full);
+    isa.vectorize(Steps::<I, U, K, P, A, S> { isa, ctx, scene, kernel, samples: s, out: o, tail: false });
+    padded::<I, U, K, P, A, S>(isa, ctx, scene, kernel, samples, &mut out, full, total - full);
 }
 
 /// The `len < W·U` samples at `at` through the same code, padded with N = +z, position
@@ -600,7 +777,7 @@ fn run<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool>(
 /// the first `len` are).
 #[inline(always)]
 #[allow(clippy::too_many_arguments, reason = "the loop's state")]
-fn padded<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool>(
+fn padded<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool, const S: bool>(
     isa: I,
     ctx: &Ctx<'_>,
     scene: &Scene<'_>,
@@ -634,7 +811,8 @@ fn padded<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool>(
     };
     let [mut rr, mut g, mut b] = [[0.0_f32; MAX_STEP]; 3];
     let o = SoaRgbMut { r: &mut rr[..step], g: &mut g[..step], b: &mut b[..step] };
-    let fine = isa.vectorize(Steps::<I, U, K, P, A> { isa, ctx, scene, kernel, samples: padded, out: o, tail: true });
+    let fine =
+        isa.vectorize(Steps::<I, U, K, P, A, S> { isa, ctx, scene, kernel, samples: padded, out: o, tail: true });
     out.r[r.clone()].copy_from_slice(&rr[..len]);
     out.g[r.clone()].copy_from_slice(&g[..len]);
     out.b[r].copy_from_slice(&b[..len]);
@@ -657,9 +835,9 @@ fn col(a: &[[f32; MAX_STEP]; 3], len: usize) -> SoaRgb<'_> {
 }
 
 /// One call of [`whole_steps`], run by the token's `vectorize` with the features enabled
-/// (everything it calls is `#[inline(always)]`; each `(I, U, K, P, A)` gets one copy of the
+/// (everything it calls is `#[inline(always)]`; each `(I, U, K, P, A, S)` gets one copy of the
 /// loop).
-struct Steps<'a, 'c, 's, 'o, I, const U: usize, K, const P: u8, const A: bool> {
+struct Steps<'a, 'c, 's, 'o, I, const U: usize, K, const P: u8, const A: bool, const S: bool> {
     isa: I,
     ctx: &'a Ctx<'c>,
     scene: &'a Scene<'c>,
@@ -670,22 +848,15 @@ struct Steps<'a, 'c, 's, 'o, I, const U: usize, K, const P: u8, const A: bool> {
     tail: bool,
 }
 
-impl<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool> Body for Steps<'_, '_, '_, '_, I, U, K, P, A> {
+impl<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool, const S: bool> Body
+    for Steps<'_, '_, '_, '_, I, U, K, P, A, S>
+{
     /// For a single iteration (the padded tail): its mask, if any lane was not kept; the
     /// whole-iteration loop redoes its own.
     type Output = Option<[u32; MAX_STEP]>;
     #[inline(always)]
     fn call(self) -> Self::Output {
-        whole_steps::<I, U, K, P, A>(self.isa, self.ctx, self.scene, self.kernel, self.samples, self.out, self.tail)
-    }
-}
-
-/// `W` values of `c` at `i`, or 1 where `c` is not given.
-#[inline(always)]
-fn load_or_one<I: Isa>(isa: I, c: Option<&[f32]>, i: usize) -> I::F {
-    match c {
-        Some(c) => isa.load(&c[i..]),
-        None => isa.splat(1.0),
+        whole_steps::<I, U, K, P, A, S>(self.isa, self.ctx, self.scene, self.kernel, self.samples, self.out, self.tail)
     }
 }
 
@@ -693,7 +864,7 @@ fn load_or_one<I: Isa>(isa: I, c: Option<&[f32]>, i: usize) -> I::F {
 /// path, except for a single iteration (the padded tail), whose mask is returned for the
 /// caller to redo only its real samples.
 #[inline(always)]
-fn whole_steps<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool>(
+fn whole_steps<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool, const S: bool>(
     isa: I,
     ctx: &Ctx<'_>,
     scene: &Scene<'_>,
@@ -712,7 +883,7 @@ fn whole_steps<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: boo
     let mut out = SoaRgbMut { r: &mut out.r[..len], g: &mut out.g[..len], b: &mut out.b[..len] };
     let mut at = 0;
     while at + step <= len {
-        let mut r = Regs::<I, U> { n: [[zero; U]; 3], p: [[zero; U]; 3], albedo: [[[zero; U]; 3]; 2] };
+        let mut r = Regs::<I, U> { n: [[zero; U]; 3], p: [[zero; U]; 3] };
         for u in 0..U {
             let i = at + u * I::W;
             r.n[0][u] = isa.load(&normals.x[i..]);
@@ -723,15 +894,9 @@ fn whole_steps<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: boo
                 r.p[1][u] = isa.load(&p.y[i..]);
                 r.p[2][u] = isa.load(&p.z[i..]);
             }
-            if A {
-                for (a, given) in r.albedo.iter_mut().zip([samples.diffuse, samples.specular]) {
-                    a[0][u] = load_or_one(isa, given.map(|c| c.r), i);
-                    a[1][u] = load_or_one(isa, given.map(|c| c.g), i);
-                    a[2][u] = load_or_one(isa, given.map(|c| c.b), i);
-                }
-            }
         }
-        let (o, fine) = block::<I, U, K, P, A>(isa, ctx, scene, kernel, &r);
+        let (o, fine) =
+            block::<I, U, K, P, A, S>(isa, ctx, scene, kernel, &r, ([samples.diffuse, samples.specular], at));
         for u in 0..U {
             let i = at + u * I::W;
             isa.store(&mut out.r[i..], o[0][u]);
