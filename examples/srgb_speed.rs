@@ -1,19 +1,22 @@
 //! The sRGB encoders timed side by side: interleaved rounds in one process, median ns per
 //! pixel and the speed-up over the f64 reference, so the ratios share the machine's load.
 //!
-//! Run: `cargo run --release --example srgb_speed` (the numbers in `docs/embedded.md` and
-//! the CHANGELOG come from this; `cargo bench --bench srgb` measures the same four with
-//! criterion).
+//! Run: `cargo run --release --example srgb_speed` (the numbers in `docs/performance.md` and
+//! the CHANGELOG come from this; `cargo bench --bench srgb` measures the public four with
+//! criterion). The batch encoders run on every loop this CPU has: the best (AVX-512 here),
+//! AVX2 forced, and the portable one-value-at-a-time loop.
 
 use phong::Rgb;
-use phong::srgb::{self, Srgb8, reference};
+use phong::batch::Loop;
+use phong::srgb::{Srgb8, encode_rgb8_on, encode_rgba8_on, reference};
 use std::hint::black_box;
 use std::time::Instant;
 
-/// Short rounds (a few µs each), so that on a loaded machine most rounds run unpreempted:
-/// the minimum is then close to the machine's unloaded speed, the median shows the load.
-const PIXELS: usize = 1024;
-const ROUNDS: usize = 2001;
+/// Short rounds (a few µs each for the batch loops), so that on a loaded machine most rounds
+/// run unpreempted: the minimum is then close to the machine's unloaded speed, the median
+/// shows the load (and, for AVX-512, the wake-up of the wide units at the start of a round).
+const PIXELS: usize = 4096;
+const ROUNDS: usize = 1001;
 
 fn channel(seed: u64) -> Vec<f32> {
     let mut state = seed;
@@ -32,8 +35,18 @@ fn main() {
     let (r, g, b) = (channel(1), channel(2), channel(3));
     let mut out3 = vec![0u8; 3 * PIXELS];
     let mut out4 = vec![0u8; 4 * PIXELS];
-    let names =
-        ["f64 reference, per pixel", "Srgb8::from_linear, per pixel", "encode_rgb8 (batch)", "encode_rgba8 (batch)"];
+    let names = [
+        "f64 reference, per pixel",
+        "Srgb8::from_linear, per pixel",
+        "encode_rgb8, best loop",
+        "encode_rgb8, AVX2 forced",
+        "encode_rgb8, portable loop",
+        "encode_rgba8, best loop",
+        "encode_rgba8, AVX2 forced",
+        "encode_rgba8, portable loop",
+    ];
+    let loops = [Loop::Auto, Loop::Avx2, Loop::Portable];
+    let mut ran = [true; 3];
     let mut times: Vec<Vec<f64>> = vec![Vec::new(); names.len()];
     for _ in 0..ROUNDS {
         for (which, t) in times.iter_mut().enumerate() {
@@ -51,8 +64,10 @@ fn main() {
                         out3[3 * i..3 * i + 3].copy_from_slice(&<[u8; 3]>::from(px));
                     }
                 }
-                2 => srgb::encode_rgb8(black_box(&r), &g, &b, &mut out3).unwrap(),
-                _ => srgb::encode_rgba8(black_box(&r), &g, &b, 255, &mut out4).unwrap(),
+                2..=4 => ran[which - 2] &= encode_rgb8_on(loops[which - 2], black_box(&r), &g, &b, &mut out3).unwrap(),
+                _ => {
+                    ran[which - 5] &= encode_rgba8_on(loops[which - 5], black_box(&r), &g, &b, 255, &mut out4).unwrap()
+                }
             }
             black_box((&out3, &out4));
             t.push(start.elapsed().as_secs_f64() * 1e9 / PIXELS as f64);
@@ -66,6 +81,10 @@ fn main() {
     println!("| encoder | ns / pixel, min | ns / pixel, median | speed-up over the f64 reference (min, median) |");
     println!("|---|---:|---:|---:|");
     for (i, name) in names.iter().enumerate() {
+        if i >= 2 && !ran[(i - 2) % 3] {
+            println!("| {name} | not on this CPU | | |");
+            continue;
+        }
         println!("| {name} | {:.3} | {:.3} | {:.1}×, {:.1}× |", min[i], med[i], min[0] / min[i], med[0] / med[i]);
     }
 }

@@ -1,5 +1,5 @@
-//! Prints `src/srgb/tables.rs`: the two tables of the f32 sRGB conversions, computed from
-//! the f64 reference curve (`phong::srgb::reference`).
+//! Prints `src/srgb/tables.rs`: the tables and constants of the f32 sRGB conversions,
+//! computed from the f64 reference curve (`phong::srgb::reference`).
 //!
 //! `cargo run --example srgb_tables > src/srgb/tables.rs` regenerates the file; CI runs it
 //! and checks that the committed file is what it prints. The crate's unit tests check every
@@ -7,97 +7,120 @@
 
 use phong::srgb::reference;
 
+/// Where the bucket table starts: 2⁻¹³, below which every input encodes to 0 (code value
+/// 3294.6 · 2⁻¹³ = 0.40).
+const BUCKET_MIN: u32 = (127 - 13) << 23;
+
 /// The smallest f32 in [0, 1] whose reference code is at least `k` (k in 1..=255): a binary
 /// search over the bit patterns, which are ordered like the values for non-negative floats,
 /// on a step function that never decreases (checked exhaustively by the tests).
-fn threshold(k: u8) -> f32 {
+fn threshold(k: u8) -> u32 {
     let (mut lo, mut hi) = (0u32, 1.0f32.to_bits()); // code(lo) < k ≤ code(hi)
     while hi - lo > 1 {
         let mid = lo + (hi - lo) / 2;
         if reference::encode_u8(f32::from_bits(mid)) >= k { hi = mid } else { lo = mid }
     }
-    f32::from_bits(hi)
+    hi
 }
 
-/// The reference's code before rounding, `255·encode(x)`, in f64.
-fn code_value(bits: u32) -> f64 {
-    let x = f64::from(f32::from_bits(bits));
-    255.0 * if x <= 0.003_130_8 { 12.92 * x } else { 1.055 * x.powf(1.0 / 2.4) - 0.055 }
+/// The bucket table: bucket `i` holds the f32 bit patterns `BUCKET_MIN + i·2¹⁶ ..` (2¹⁶
+/// consecutive floats). Two code boundaries are at least 100 925 patterns apart (at
+/// x ≈ 0.506, asserted here), so a bucket holds at most one: with `base` the code of its
+/// first float and `t` the offset of the boundary in it (2¹⁶ if none), the entry is
+/// `(base << 16) + 2¹⁶ − t`, and the code of the float at offset `o` is `(entry + o) >> 16`
+/// (`base + 1` exactly when `o ≥ t`). Returns the entries and the closest two boundaries.
+fn buckets() -> (Vec<u32>, u32) {
+    let bounds: Vec<u32> = (1..=255u8).map(threshold).collect();
+    let closest = bounds.windows(2).map(|w| w[1] - w[0]).min().unwrap_or(0);
+    assert!(closest > 1 << 16, "two code boundaries within one bucket");
+    let n = (1.0f32.to_bits() - BUCKET_MIN) >> 16;
+    let entries = (0..n)
+        .map(|i| {
+            let start = BUCKET_MIN + (i << 16);
+            let base = u32::from(reference::encode_u8(f32::from_bits(start)));
+            let t = bounds.iter().find(|&&b| b > start && b < start + (1 << 16)).map_or(1 << 16, |&b| b - start);
+            (base << 16) + (1 << 16) - t
+        })
+        .collect();
+    (entries, closest)
 }
 
-/// The segment estimate's table: for each of the 104 segments of [2⁻¹³, 1) (13 octaves × 8,
-/// by the float's exponent and top 3 mantissa bits), a line `a(t) = bias·2⁻⁸ + scale·t·2⁻¹⁶`
-/// over the next 8 mantissa bits `t`, fitted to the code value at both ends of every
-/// sub-interval of `t` (the code value is monotone, so those are its extremes). Returns the
-/// packed entries `bias << 16 | scale` and the worst error in codes.
-fn segments() -> (Vec<u32>, f64) {
-    let min_bits = (127 - 13) << 23;
-    let mut entries = Vec::new();
-    let mut worst = 0.0f64;
-    for i in 0..104u32 {
-        let start = min_bits + (i << 20);
-        let ends = |j: u32| (code_value(start + (j << 12)), code_value(start + (j << 12) + 4095));
-        let mid = |j: u32| {
-            let (lo, hi) = ends(j);
-            (lo + hi) / 2.0
-        };
-        let slope = (mid(255) - mid(0)) / 255.0;
-        let scale = (slope * 65536.0).round();
-        // Centre the line between the deviations above and below it.
-        let (mut above, mut below) = (f64::MIN, f64::MAX);
-        for j in 0..256 {
-            let (lo, hi) = ends(j);
-            let line = scale / 65536.0 * f64::from(j);
-            above = above.max(hi - line);
-            below = below.min(lo - line);
+/// `m^(5/12)` on [1, 2] by degree-6 Chebyshev interpolation, as coefficients of `1, m, …, m⁶`
+/// (monomials in `m` itself, so the vector code needs no `m − 1`: measured within 4.5e-7
+/// relative in f32 Horner, `tests/srgb_exhaustive.rs` bounds the whole estimate).
+fn polynomial() -> Vec<f64> {
+    const N: usize = 7;
+    let nodes: Vec<f64> =
+        (0..N).map(|i| 1.5 + 0.5 * ((2 * i + 1) as f64 * std::f64::consts::PI / (2 * N) as f64).cos()).collect();
+    // Solve the Vandermonde system by Gauss–Jordan elimination with partial pivoting.
+    let mut a: Vec<Vec<f64>> =
+        nodes.iter().map(|&m| (0..N).map(|j| m.powi(j as i32)).chain([m.powf(5.0 / 12.0)]).collect()).collect();
+    for c in 0..N {
+        let p = (c..N).max_by(|&x, &y| a[x][c].abs().total_cmp(&a[y][c].abs())).unwrap_or(c);
+        a.swap(c, p);
+        let pivot = a[c].clone();
+        for (r, row) in a.iter_mut().enumerate() {
+            if r != c {
+                let f = row[c] / pivot[c];
+                for (x, p) in row.iter_mut().zip(&pivot).skip(c) {
+                    *x -= f * p;
+                }
+            }
         }
-        let bias = ((above + below) / 2.0 * 256.0).round();
-        assert!((0.0..65536.0).contains(&bias) && (0.0..65536.0).contains(&scale), "segment {i} does not pack");
-        for j in 0..256 {
-            let (lo, hi) = ends(j);
-            let a = bias / 256.0 + scale / 65536.0 * f64::from(j);
-            worst = worst.max((a - lo).abs()).max((a - hi).abs());
-        }
-        entries.push(((bias as u32) << 16) | scale as u32);
     }
-    (entries, worst)
+    (0..N).map(|i| a[i][N] / a[i][i]).collect()
+}
+
+fn hex_rows(values: &[String], per_row: usize) {
+    for chunk in values.chunks(per_row) {
+        println!("    {},", chunk.join(", "));
+    }
 }
 
 fn main() {
     println!("//! Tables of the f32 sRGB conversions, generated from the f64 reference curve by");
     println!("//! `cargo run --example srgb_tables > src/srgb/tables.rs`; do not edit by hand.");
-    println!("//! `src/srgb/fast.rs` tests every threshold against the reference, `src/srgb/mod.rs` every");
-    println!("//! decoded value; `tests/srgb_exhaustive.rs` tests the segments on every f32 they cover.");
+    println!("//! `src/srgb/fast.rs` tests every bucket against the reference, `src/srgb/mod.rs` every");
+    println!("//! decoded value; `tests/srgb_exhaustive.rs` tests all of them on every f32 in [0, 1].");
     println!();
-    println!("/// `THRESHOLDS[k]` (k in 1..=255) is the smallest f32 whose nearest 8-bit sRGB code is");
-    println!("/// at least `k`; `THRESHOLDS[0] = 0` and `THRESHOLDS[256] = +∞` (no input reaches 256).");
+    let (buckets, closest) = buckets();
+    println!("/// The exact encoder's buckets (`super::fast::encode_u8`): entry `i` covers the 2¹⁶ f32 bit");
+    println!("/// patterns from `2⁻¹³ + i·2¹⁶`; `(entry + low 16 bits) >> 16` is the nearest code. Two code");
+    println!("/// boundaries are at least {closest} patterns apart, so each bucket holds at most one.");
     println!("#[rustfmt::skip]");
-    println!("pub(super) static THRESHOLDS: [f32; 257] = [");
-    let mut row = Vec::new();
-    row.push("0.0".to_string());
-    for k in 1..=255u8 {
-        row.push(format!("f32::from_bits(0x{:08x})", threshold(k).to_bits()));
-    }
-    row.push("f32::INFINITY".to_string());
-    for chunk in row.chunks(4) {
-        println!("    {},", chunk.join(", "));
-    }
+    println!("pub(super) static BUCKETS: [u32; {}] = [", buckets.len());
+    hex_rows(&buckets.iter().map(|e| format!("0x{e:08x}")).collect::<Vec<_>>(), 8);
     println!("];");
     println!();
-    let (segments, worst) = segments();
-    assert!(worst < 0.25, "segment estimate off by {worst} codes");
-    println!("/// The segment estimate of `super::fast::encode_u8`: entry `i` covers the f32 bit patterns");
-    println!("/// `2⁻¹³ + i·2²⁰ ..` (exponent and top 3 mantissa bits); `bias << 16 | scale` give the code");
+    println!("/// `255 · 1.055 · 2^(5e/12)` for the octaves `e = −9 ..= −1` of the vector estimate");
+    println!("/// (`super::x86`): the code value is `SCALE[e + 9] · m^(5/12) − 255 · 0.055` for");
+    println!("/// `x = 2^e · m`, `m` in [1, 2).");
     println!(
-        "/// value `bias·2⁻⁸ + scale·t·2⁻¹⁶` at the next 8 mantissa bits `t`, within {:.3} codes.",
-        (worst * 1000.0).ceil() / 1000.0
+        "#[cfg_attr(not(all(target_arch = \"x86_64\", feature = \"simd\")), allow(dead_code, reason = \"x86-64 vector path only\"))]"
     );
     println!("#[rustfmt::skip]");
-    println!("pub(super) static SEGMENTS: [u32; 104] = [");
-    let hex: Vec<String> = segments.iter().map(|e| format!("0x{e:08x}")).collect();
-    for chunk in hex.chunks(8) {
-        println!("    {},", chunk.join(", "));
-    }
+    println!("pub(super) static SCALE: [f32; 9] = [");
+    let scale: Vec<String> = (-9..=-1)
+        .map(|e| {
+            format!(
+                "f32::from_bits(0x{:08x})",
+                ((255.0 * 1.055 * 2f64.powf(5.0 * f64::from(e) / 12.0)) as f32).to_bits()
+            )
+        })
+        .collect();
+    hex_rows(&scale, 3);
+    println!("];");
+    println!();
+    println!("/// `m^(5/12) ≈ Σ POLY[j]·mʲ` on [1, 2]: degree-6 Chebyshev interpolation (nodes");
+    println!("/// `1.5 + ½·cos((2i + 1)π/14)`).");
+    println!(
+        "#[cfg_attr(not(all(target_arch = \"x86_64\", feature = \"simd\")), allow(dead_code, reason = \"x86-64 vector path only\"))]"
+    );
+    println!("#[rustfmt::skip]");
+    println!("pub(super) static POLY: [f32; 7] = [");
+    let poly: Vec<String> =
+        polynomial().iter().map(|&c| format!("f32::from_bits(0x{:08x})", (c as f32).to_bits())).collect();
+    hex_rows(&poly, 4);
     println!("];");
     println!();
     println!("/// `DECODED[k]` is code `k` decoded: the f64 curve at `k / 255`, rounded once to f32.");
@@ -105,8 +128,6 @@ fn main() {
     println!("pub(super) static DECODED: [f32; 256] = [");
     let decoded: Vec<String> =
         (0..=255u8).map(|k| format!("f32::from_bits(0x{:08x})", reference::decode_u8(k).to_bits())).collect();
-    for chunk in decoded.chunks(4) {
-        println!("    {},", chunk.join(", "));
-    }
+    hex_rows(&decoded, 4);
     println!("];");
 }

@@ -6,44 +6,61 @@
 //! - `encoders_match_the_reference_for_every_f32_in_0_1` (`#[ignore]`d; CI runs it with
 //!   `cargo test --release --test srgb_exhaustive -- --ignored` in `.ci/embedded-check`):
 //!   all 1 065 353 217 bit patterns from 0 to 1, through the scalar encoder and both batch
-//!   encoders; it also measures the worst ulp error of the continuous `encode`/`decode`.
+//!   encoders on every loop (AVX-512, AVX2 forced, portable: whichever this CPU has); it also
+//!   measures the worst error of the batch loops' estimate (which their exactness argument
+//!   bounds) and the worst ulp error of the continuous `encode`/`decode`.
 
 use phong::Rgb;
-use phong::srgb::{self, Srgb8, encode_rgb8, encode_rgba8, reference};
+use phong::batch::Loop;
+use phong::srgb::{self, Srgb8, encode_rgb8_on, encode_rgba8_on, reference};
 
-/// The scalar path, `Srgb8::from_linear`, and both batch encoders on `xs`, each against the
-/// reference byte; the failure message prints the input's bits and both bytes.
+/// Every loop the batch encoders have: the best here, AVX2 forced (on an AVX-512 machine),
+/// and the portable one-value-at-a-time loop.
+const LOOPS: [Loop; 3] = [Loop::Auto, Loop::Avx2, Loop::Portable];
+
+/// The scalar path, `Srgb8::from_linear`, and both batch encoders on every loop, each
+/// against the reference byte; the failure message prints the input's bits and both bytes.
 fn check_all_encoders(xs: &[f32]) {
     let n = xs.len();
+    let want_x: Vec<u8> = xs.iter().map(|&x| reference::encode_u8(x)).collect();
     // Three different channel orders so every position of a pixel sees every input.
-    let g: Vec<f32> = xs.iter().rev().copied().collect();
-    let b: Vec<f32> = (0..n).map(|i| xs[(i + n / 2) % n]).collect();
-    let mut rgb = vec![0u8; 3 * n];
-    let mut rgba = vec![0u8; 4 * n];
-    encode_rgb8(xs, &g, &b, &mut rgb).unwrap();
-    encode_rgba8(xs, &g, &b, 0xA5, &mut rgba).unwrap();
+    let (gi, bi) = (|i: usize| n - 1 - i, |i: usize| (i + n / 2) % n);
+    let g: Vec<f32> = (0..n).map(|i| xs[gi(i)]).collect();
+    let b: Vec<f32> = (0..n).map(|i| xs[bi(i)]).collect();
+    let mut outs = Vec::new();
+    for which in LOOPS {
+        let mut rgb = vec![0u8; 3 * n];
+        let mut rgba = vec![0u8; 4 * n];
+        encode_rgb8_on(which, xs, &g, &b, &mut rgb).unwrap();
+        encode_rgba8_on(which, xs, &g, &b, 0xA5, &mut rgba).unwrap();
+        outs.push((which, rgb, rgba));
+    }
     for i in 0..n {
-        let want = [xs[i], g[i], b[i]].map(reference::encode_u8);
+        let want = [want_x[i], want_x[gi(i)], want_x[bi(i)]];
+        let inputs = [xs[i], g[i], b[i]];
         let scalar = srgb::encode_u8(xs[i]);
         if scalar != want[0] {
             panic!("encode_u8({:e} = 0x{:08x}) = {scalar}, reference {}", xs[i], xs[i].to_bits(), want[0]);
         }
         let px = Srgb8::from_linear(Rgb::new(xs[i], g[i], b[i]));
-        let got = [
-            [px.r, px.g, px.b],
-            [rgb[3 * i], rgb[3 * i + 1], rgb[3 * i + 2]],
-            [rgba[4 * i], rgba[4 * i + 1], rgba[4 * i + 2]],
-        ];
-        for (what, got) in ["Srgb8::from_linear", "encode_rgb8", "encode_rgba8"].iter().zip(got) {
-            if got != want {
-                panic!(
-                    "{what}: inputs {:?} (bits {:08x?}): got {got:?}, reference {want:?}",
-                    [xs[i], g[i], b[i]],
-                    [xs[i], g[i], b[i]].map(f32::to_bits)
-                );
-            }
+        let fail = |what: &str, got: [u8; 3]| {
+            panic!(
+                "{what}: inputs {inputs:?} (bits {:08x?}): got {got:?}, reference {want:?}",
+                inputs.map(f32::to_bits)
+            )
+        };
+        if [px.r, px.g, px.b] != want {
+            fail("Srgb8::from_linear", [px.r, px.g, px.b]);
         }
-        assert_eq!(rgba[4 * i + 3], 0xA5, "alpha byte at pixel {i}");
+        for (which, rgb, rgba) in &outs {
+            if rgb[3 * i..3 * i + 3] != want {
+                fail(&format!("encode_rgb8 on {which:?}"), [rgb[3 * i], rgb[3 * i + 1], rgb[3 * i + 2]]);
+            }
+            if rgba[4 * i..4 * i + 3] != want {
+                fail(&format!("encode_rgba8 on {which:?}"), [rgba[4 * i], rgba[4 * i + 1], rgba[4 * i + 2]]);
+            }
+            assert_eq!(rgba[4 * i + 3], 0xA5, "alpha byte at pixel {i} on {which:?}");
+        }
     }
 }
 
@@ -97,6 +114,22 @@ fn encoders_match_the_reference_near_every_code_boundary() {
     }
 }
 
+/// How far the batch loops' estimate of `255·encode(x)` is from the f64 code value, in codes
+/// (0 where there is no vector loop to measure).
+fn estimate_error(x: f32) -> f64 {
+    #[cfg(all(target_arch = "x86_64", feature = "simd", feature = "std"))]
+    {
+        let xd = f64::from(x);
+        let exact = 255.0 * if xd <= 0.003_130_8 { 12.92 * xd } else { 1.055 * xd.powf(1.0 / 2.4) - 0.055 };
+        (f64::from(srgb::vector_estimate(x)) - exact).abs()
+    }
+    #[cfg(not(all(target_arch = "x86_64", feature = "simd", feature = "std")))]
+    {
+        let _ = x;
+        0.0
+    }
+}
+
 /// Largest distance in ulps between `a` and `b` (both finite and non-negative).
 fn ulps(a: f32, b: f32) -> u32 {
     a.to_bits().abs_diff(b.to_bits())
@@ -113,6 +146,7 @@ fn encoders_match_the_reference_for_every_f32_in_0_1() {
             .map(|t| {
                 s.spawn(move || {
                     let (mut enc, mut dec) = ((0u32, 0.0f32), (0u32, 0.0f32));
+                    let mut est = (0.0f64, 0.0f32);
                     let mut start = t * CHUNK;
                     while start < end {
                         let xs: Vec<f32> = (start..(start + CHUNK).min(end)).map(f32::from_bits).collect();
@@ -126,17 +160,29 @@ fn encoders_match_the_reference_for_every_f32_in_0_1() {
                             if d > dec.0 {
                                 dec = (d, x);
                             }
+                            let e = estimate_error(x);
+                            if e > est.0 {
+                                est = (e, x);
+                            }
                         }
                         start += threads * CHUNK;
                     }
-                    (enc, dec)
+                    (enc, dec, est)
                 })
             })
             .collect();
-        handles.into_iter().map(|h| h.join().unwrap()).fold(((0, 0.0), (0, 0.0)), |a, b| {
-            (if b.0.0 > a.0.0 { b.0 } else { a.0 }, if b.1.0 > a.1.0 { b.1 } else { a.1 })
+        handles.into_iter().map(|h| h.join().unwrap()).fold(((0, 0.0), (0, 0.0), (0.0, 0.0)), |a, b| {
+            (
+                if b.0.0 > a.0.0 { b.0 } else { a.0 },
+                if b.1.0 > a.1.0 { b.1 } else { a.1 },
+                if b.2.0 > a.2.0 { b.2 } else { a.2 },
+            )
         })
     });
+    println!("vector estimate: worst {:.3e} codes at x = {:e}", worst.2.0, worst.2.1);
+    // The sure test of src/srgb/x86.rs needs the estimate within 2⁻¹² − 2⁻¹⁷ codes.
+    let need = 2f64.powi(-12) - 2f64.powi(-17);
+    assert!(worst.2.0 < need, "vector estimate off by {:e} codes at {:e} (needs < {need:e})", worst.2.0, worst.2.1);
     println!(
         "encode: worst {} ulps at x = {:e}; decode: worst {} ulps at c = {:e}",
         worst.0.0, worst.0.1, worst.1.0, worst.1.1

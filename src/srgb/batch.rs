@@ -1,6 +1,7 @@
 //! Batch encoders: planar (SoA) linear RGB to interleaved 8-bit sRGB pixels.
 
 use super::fast;
+use crate::batch::Loop;
 
 /// The slices given to a batch encoder do not fit together.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -36,8 +37,10 @@ fn check(r: &[f32], g: &[f32], b: &[f32], out: &[u8], channels: usize) -> Result
 ///
 /// Each byte is [`encode_u8`](super::encode_u8) of its channel, exactly (the nearest code
 /// of the IEC 61966-2-1 curve; clamped to [0, 1], NaN gives 0). `g` and `b` must have
-/// `r.len()` values and `out` `3 · r.len()` bytes; nothing is written otherwise. The loop
-/// is vectorised and dispatched on the CPU (AVX-512, AVX2 or the baseline).
+/// `r.len()` values and `out` `3 · r.len()` bytes; nothing is written otherwise. On x86-64
+/// (with the default `simd` feature) the pixels are encoded 16 at a time in AVX-512
+/// registers, or 8 at a time with AVX2 + FMA, chosen at run time (see `src/srgb/x86.rs`);
+/// elsewhere one value at a time.
 ///
 /// ```
 /// use phong::srgb::encode_rgb8;
@@ -49,9 +52,7 @@ fn check(r: &[f32], g: &[f32], b: &[f32], out: &[u8], channels: usize) -> Result
 /// # Ok::<(), phong::srgb::LengthMismatch>(())
 /// ```
 pub fn encode_rgb8(r: &[f32], g: &[f32], b: &[f32], out: &mut [u8]) -> Result<(), LengthMismatch> {
-    check(r, g, b, out, 3)?;
-    rgb8_dispatch(r, g, b, out);
-    Ok(())
+    encode_rgb8_on(Loop::Auto, r, g, b, out).map(|_| ())
 }
 
 /// Encodes planar linear RGB into interleaved 8-bit sRGB with a fixed alpha byte,
@@ -68,80 +69,63 @@ pub fn encode_rgb8(r: &[f32], g: &[f32], b: &[f32], out: &mut [u8]) -> Result<()
 /// # Ok::<(), phong::srgb::LengthMismatch>(())
 /// ```
 pub fn encode_rgba8(r: &[f32], g: &[f32], b: &[f32], alpha: u8, out: &mut [u8]) -> Result<(), LengthMismatch> {
+    encode_rgba8_on(Loop::Auto, r, g, b, alpha, out).map(|_| ())
+}
+
+/// [`encode_rgb8`] on a chosen [`Loop`] (for tests and benchmarks that compare the loops on
+/// one machine; not part of the stable API): `Ok(false)` if that loop is not available here
+/// and [`Loop::Auto`]'s ran instead.
+#[doc(hidden)]
+pub fn encode_rgb8_on(which: Loop, r: &[f32], g: &[f32], b: &[f32], out: &mut [u8]) -> Result<bool, LengthMismatch> {
+    check(r, g, b, out, 3)?;
+    Ok(run::<3>(which, [r, g, b], 0, out))
+}
+
+/// [`encode_rgba8`] on a chosen [`Loop`], as [`encode_rgb8_on`].
+#[doc(hidden)]
+pub fn encode_rgba8_on(
+    which: Loop,
+    r: &[f32],
+    g: &[f32],
+    b: &[f32],
+    alpha: u8,
+    out: &mut [u8],
+) -> Result<bool, LengthMismatch> {
     check(r, g, b, out, 4)?;
-    rgba8_dispatch(r, g, b, alpha, out);
-    Ok(())
+    Ok(run::<4>(which, [r, g, b], alpha, out))
 }
 
-/// Pixels per block (the bits of a `u64` mask): the arithmetic pass runs over a block of
-/// each channel, then the few codes too close to a rounding boundary are settled exactly.
-const BLOCK: usize = 64;
-
-/// The codes of up to [`BLOCK`] values of one channel into `codes[..xs.len()]`.
-#[inline(always)]
-fn encode_block(xs: &[f32], codes: &mut [u8; BLOCK]) {
-    let mut unsure = [false; BLOCK];
-    // Arithmetic only: this loop vectorises (no table lookups, no branches).
-    for ((x, c), u) in xs.iter().zip(codes.iter_mut()).zip(unsure.iter_mut()) {
-        (*c, *u) = fast::round(fast::estimate(fast::clamp(*x)));
-    }
-    // About 2 % of values: visit only those (the set bits of a mask, so the loop branches
-    // once per value instead of once per slot) and take the exact single-value path.
-    let mut mask = unsure.iter().enumerate().fold(0u64, |m, (i, &u)| m | (u64::from(u) << i));
-    while mask != 0 {
-        let i = mask.trailing_zeros() as usize;
-        if let (Some(c), Some(&x)) = (codes.get_mut(i), xs.get(i)) {
-            *c = fast::encode_u8(x);
+/// Runs the loop `which` asks for, or the best one there is; `false` if `which` was not
+/// available. `out` holds `CH` bytes per pixel (checked by the caller).
+fn run<const CH: usize>(which: Loop, rgb: [&[f32]; 3], alpha: u8, out: &mut [u8]) -> bool {
+    #[cfg(all(target_arch = "x86_64", feature = "simd"))]
+    if which != Loop::Portable {
+        if which == Loop::Auto
+            && let Some(v4) = pulp::x86::V4::try_new()
+        {
+            super::x86::encode16::<CH>(v4, rgb, alpha, out);
+            return true;
         }
-        mask &= mask - 1;
-    }
-}
-
-/// The blocks of `r`, `g`, `b` (equal lengths) interleaved into `out`, `channels` bytes
-/// per pixel (the fourth, if any, is `alpha`).
-#[inline(always)]
-fn blocks<const CHANNELS: usize>(r: &[f32], g: &[f32], b: &[f32], alpha: u8, out: &mut [u8]) {
-    let mut codes = [[0u8; BLOCK]; 3];
-    for (((r, g), b), out) in
-        r.chunks(BLOCK).zip(g.chunks(BLOCK)).zip(b.chunks(BLOCK)).zip(out.chunks_mut(BLOCK * CHANNELS))
-    {
-        encode_block(r, &mut codes[0]);
-        encode_block(g, &mut codes[1]);
-        encode_block(b, &mut codes[2]);
-        let [cr, cg, cb] = &codes;
-        for (((px, &r), &g), &b) in out.chunks_exact_mut(CHANNELS).zip(cr).zip(cg).zip(cb) {
-            px[0] = r;
-            px[1] = g;
-            px[2] = b;
-            if CHANNELS == 4 {
-                px[3] = alpha;
-            }
+        if let Some(v3) = pulp::x86::V3::try_new() {
+            super::x86::encode8::<CH>(v3, rgb, alpha, out);
+            return true;
         }
     }
+    portable::<CH>(rgb, alpha, out);
+    which != Loop::Avx2
 }
 
-#[cfg_attr(
-    feature = "simd",
-    multiversion::multiversion(targets(
-        "x86_64+avx512f+avx512vl+avx512dq+avx512bw+avx2+fma+bmi1+bmi2+lzcnt+popcnt",
-        "x86_64+avx2+fma+bmi1+bmi2+lzcnt+popcnt",
-        "aarch64+neon",
-    ))
-)]
-fn rgb8_dispatch(r: &[f32], g: &[f32], b: &[f32], out: &mut [u8]) {
-    blocks::<3>(r, g, b, 0, out);
-}
-
-#[cfg_attr(
-    feature = "simd",
-    multiversion::multiversion(targets(
-        "x86_64+avx512f+avx512vl+avx512dq+avx512bw+avx2+fma+bmi1+bmi2+lzcnt+popcnt",
-        "x86_64+avx2+fma+bmi1+bmi2+lzcnt+popcnt",
-        "aarch64+neon",
-    ))
-)]
-fn rgba8_dispatch(r: &[f32], g: &[f32], b: &[f32], alpha: u8, out: &mut [u8]) {
-    blocks::<4>(r, g, b, alpha, out);
+/// One value at a time through the exact single-value encoder (about 0.8 ns a value: a
+/// table lookup, no float arithmetic), for targets without the x86-64 vector loops.
+fn portable<const CH: usize>([r, g, b]: [&[f32]; 3], alpha: u8, out: &mut [u8]) {
+    for (((px, &r), &g), &b) in out.chunks_exact_mut(CH).zip(r).zip(g).zip(b) {
+        px[0] = fast::encode_u8(r);
+        px[1] = fast::encode_u8(g);
+        px[2] = fast::encode_u8(b);
+        if let Some(a) = px.get_mut(3) {
+            *a = alpha;
+        }
+    }
 }
 
 #[cfg(test)]

@@ -18,10 +18,16 @@
 //!
 //! - [`encode_u8`], [`Srgb8::from_linear`], [`encode_rgb8`], [`encode_rgba8`]: **exactly**
 //!   the reference's byte (the nearest code) for every f32 input, checked over all
-//!   1 065 353 217 f32 values in [0, 1] (`tests/srgb_exhaustive.rs`). An estimate of the
-//!   code value within ½ code (a 104-segment line table for single values, a polynomial for
-//!   slices, which vectorises) picks one of two codes, and one comparison with a table of
-//!   the 255 exact code boundaries (1 KB) decides; see `src/srgb/fast.rs`.
+//!   1 065 353 217 f32 values in [0, 1] on every loop (`tests/srgb_exhaustive.rs`).
+//!   - One value at a time (`src/srgb/fast.rs`): the float's bit pattern picks one of 1664
+//!     buckets of 2¹⁶ consecutive floats (6.5 KB), narrow enough to hold at most one code
+//!     boundary; the entry plus the low 16 bits carries into the next code exactly at it.
+//!     Integer operations and one load, no estimate and so no error.
+//!   - Slices (`src/srgb/x86.rs`, AVX-512 or AVX2 + FMA): an estimate of the code value in
+//!     registers (a 16-entry table of the octave's scale, a degree-6 polynomial in the
+//!     mantissa; measured within 1.3e-4 codes over every f32), exact wherever `a + ½` is at
+//!     least 2⁻¹² from an integer; the one value in about a thousand that is not goes
+//!     through the single-value encoder. Elsewhere the slices run one value at a time.
 //! - [`decode_u8`], [`Srgb8::to_linear`]: a 256-entry table of the reference values (1 KB):
 //!   within half an f32 ulp of the curve, and all 256 codes round-trip.
 //! - [`encode`], [`decode`] (continuous f32 → f32): the formulas in f32 with the crate's
@@ -33,9 +39,16 @@ mod fast;
 pub mod reference;
 mod srgb8;
 mod tables;
+#[cfg(all(target_arch = "x86_64", feature = "simd"))]
+mod x86;
 
 pub use batch::{LengthMismatch, encode_rgb8, encode_rgba8};
+#[doc(hidden)]
+pub use batch::{encode_rgb8_on, encode_rgba8_on};
 pub use srgb8::Srgb8;
+#[cfg(all(target_arch = "x86_64", feature = "simd", feature = "std"))]
+#[doc(hidden)]
+pub use x86::estimate as vector_estimate;
 
 use crate::math;
 
