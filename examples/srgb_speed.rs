@@ -50,6 +50,15 @@ fn main() {
     let mut times: Vec<Vec<f64>> = vec![Vec::new(); names.len()];
     for _ in 0..ROUNDS {
         for (which, t) in times.iter_mut().enumerate() {
+            // One untimed call first for the batch loops: the AVX-512 units wake up at the
+            // start of a burst (its first microseconds run slowly), and a round of 4096
+            // pixels would otherwise time mostly that, not the steady rate of a
+            // framebuffer-sized call.
+            match which {
+                0 | 1 => {}
+                2..=4 => _ = encode_rgb8_on(loops[which - 2], &r, &g, &b, &mut out3),
+                _ => _ = encode_rgba8_on(loops[which - 5], &r, &g, &b, 255, &mut out4),
+            }
             let start = Instant::now();
             match which {
                 0 => {
