@@ -25,8 +25,8 @@
 //!     Integer operations and one load, no estimate and so no error.
 //!   - Slices (`src/srgb/x86.rs`, AVX-512 or AVX2 + FMA): an estimate of the code value in
 //!     registers (a 16-entry table of the octave's scale, a degree-6 polynomial in the
-//!     mantissa; measured within 1.3e-4 codes over every f32), exact wherever `a + ½` is at
-//!     least 2⁻¹² from an integer; the one value in about a thousand that is not goes
+//!     mantissa; measured within 1.25e-4 codes over every f32, worst at x ≈ 0.972), exact wherever `a + ½` is at
+//!     least 2⁻¹² from an integer; the one value in about two thousand that is not goes
 //!     through the single-value encoder. Elsewhere the slices run one value at a time.
 //! - [`decode_u8`], [`Srgb8::to_linear`]: a 256-entry table of the reference values (1 KB):
 //!   within half an f32 ulp of the curve, and all 256 codes round-trip.

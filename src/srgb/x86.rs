@@ -23,17 +23,22 @@
 //!    `2⁻¹² − 2^(−S−1)` of the true code value.
 //! 5. The bytes are assembled in registers (each channel's code lands at its byte: S = 16
 //!    for green, shifted by 8 for red; blue at S = 24 with an unsigned conversion on
-//!    AVX-512), shuffled to RGB or RGBA order and stored; the few unsure lanes (about 1 in
-//!    1000 values, so one 16-pixel step in 30) are then rewritten by the single-value
-//!    encoder.
+//!    AVX-512), shuffled to RGB or RGBA order and stored; the few unsure lanes (a band
+//!    2⁻¹¹ codes wide: one value in 2048 if code values are spread evenly, one 16-pixel step
+//!    in about 40) are then rewritten by the single-value encoder.
+//!
+//! Measured (`cargo run --release --example srgb_speed`, shared 2-vCPU Xeon, AVX-512, load
+//! 9–10): 0.66 ns a pixel on AVX-512, 1.41 ns with AVX2 forced, against 47 ns for the f64
+//! curve; the single-value encoder one value at a time runs 1.9–2.9 ns a pixel.
 //!
 //! # Error
 //! The estimate's worst error, measured over every f32 in [0.0031308, 1) (the f32 arithmetic
-//! here emulated with `mul_add` in `tests/srgb_exhaustive.rs`), is below 1.3e-4 codes, under
-//! the 2⁻¹² − 2⁻¹⁷ = 2.37e-4 the sure test needs (the test asserts it); the polynomial
-//! alone is within 4.5e-7 relative, 1.2e-4 codes at the top octave. Exactness does not rest
-//! on this argument alone: the exhaustive test checks every f32 in [0, 1] through both
-//! loops, RGB and RGBA.
+//! here emulated with `mul_add` in `tests/srgb_exhaustive.rs`), is 1.245e-4 codes, at
+//! x = 0.971 839 7 (the top octave, where a relative error weighs most), under the
+//! 2⁻¹² − 2⁻¹⁷ = 2.37e-4 the sure test needs (the test asserts it); the polynomial alone is
+//! within 4.5e-7 relative, 1.2e-4 codes at the top octave, and the f32 rounding adds the
+//! rest. Exactness does not rest on this argument alone: the exhaustive test checks every
+//! f32 in [0, 1] through both loops, RGB and RGBA.
 
 use core::arch::x86_64::{__m256, __m256i, __m512, __m512i, _CMP_GE_OQ};
 
