@@ -1,6 +1,6 @@
 //! The code-size probe: a bare-metal program whose only root is one `shade` call with one
 //! directional light and the power kernel chosen by `--cfg kernel="…"` (see
-//! `embedded/size-table.sh`). Everything it links is what that call needs: `.text` of the
+//! `embedded/make_docs.py`). Everything it links is what that call needs: `.text` of the
 //! linked program (LTO, `--gc-sections`) minus the `kernel="none"` program is the cost of
 //! `shade` with that kernel. Inputs pass through `black_box`, so nothing is folded away.
 //! On a hosted target it does nothing.
@@ -53,47 +53,8 @@ mod bare {
         return <[u8; 3]>::from(phong::srgb::Srgb8::from_linear(c));
         #[cfg(kernel = "exact+srgb8-f64")]
         return [c.r, c.g, c.b].map(phong::srgb::reference::encode_u8);
-        #[cfg(kernel = "f32-api")]
-        return f32_api(scene, m, c, normal);
         #[allow(unreachable_code, reason = "the encoding variants return above")]
         black_box([c.r, c.g, c.b]).map(|v| v.to_bits() as u8)
-    }
-
-    /// The f32 API a renderer uses, for the no-f64 check (`.ci/embedded-check`): every
-    /// light kind, every reflection term, every shading scheme and the chooser, the f32
-    /// kernels and the sRGB conversions. Left out: what computes in f64 by design (the
-    /// `*Wide` kernels, `srgb::reference`) and the two constructors that do today
-    /// (`Integer::new`'s flush threshold and `Table::new`'s nodes use f64 `pow`; hence also
-    /// `Precision::kernel`, which may build an `Integer`): see `docs/embedded.md`.
-    #[cfg(kernel = "f32-api")]
-    fn f32_api(scene: &Lighting<'_>, m: &Material, c: Rgb, normal: Vec3) -> [u8; 3] {
-        use phong::power::{PolyFast, PolyFine};
-        use phong::reflection::{ambient, blinn_phong, lambert, phong};
-        use phong::shading::{Scheme, Triangle};
-        use phong::srgb;
-        let p = black_box(Vec3::new(1.0, 2.0, 3.0));
-        let lights = [
-            Light::directional(black_box(Vec3::X), Rgb::WHITE),
-            Light::point(p, Rgb::WHITE).with_attenuation(1.0, 0.1, 0.01).unwrap_or(Light::point(p, Rgb::WHITE)),
-            Light::point(p, Rgb::WHITE).with_spot(-p, 0.5, 4.0).unwrap_or(Light::point(p, Rgb::WHITE)),
-        ];
-        let local = Lighting::new(Rgb::splat(0.1), &lights, Viewer::Local(black_box(Vec3::Z * 5.0)));
-        let n = black_box(32.0f32);
-        let mut c = c + local.shade(m, Vec3::ZERO, normal) + scene.shade(m, Vec3::ZERO, normal);
-        c = c + local.shade_with(&PolyFast::new(n), m, p, normal);
-        c = c + scene.shade_with(&PolyFine::new(n), m, p, normal);
-        let t = Triangle::new(black_box([Vec3::ZERO, Vec3::X, Vec3::Y]), black_box([Vec3::Z; 3]));
-        for scheme in [Scheme::cheapest(&local, m, &t, 0.01), Scheme::Flat, Scheme::Gouraud, Scheme::Phong] {
-            c = c + scheme.prepare(&local, m, &t).at(black_box(Vec3::splat(1.0 / 3.0)));
-        }
-        let l = black_box(Vec3::Y);
-        let s = lambert(normal, l) + phong(normal, l, Vec3::Z, n) + blinn_phong(normal, l, Vec3::Z, n);
-        c = c + ambient(Rgb::splat(s), Rgb::WHITE);
-        let e = srgb::decode(srgb::encode(c.g)) + srgb::decode_u8(black_box(7));
-        let mut px = [0u8; 3];
-        let ok = srgb::encode_rgb8(&[c.r], &[e], &[c.b], &mut px).is_ok();
-        let s8 = srgb::Srgb8::from_linear(c).to_linear();
-        [px[0] ^ u8::from(ok), srgb::encode_u8(s8.g), px[2]]
     }
 
     /// The program's entry point (the linker's default, `_start`).
