@@ -13,19 +13,26 @@ use crate::math;
 const TINY: Real = Real::MIN_POSITIVE / Real::EPSILON;
 
 /// `(‖v‖, v / ‖v‖)`, or `(0, 0)` for the zero vector; NaN in, NaN out.
-#[inline]
+///
+/// Always inlined: the common case is one range check, a square root and a division,
+/// and an out-of-line call returned its `(Real, Vec3)` through memory (perf,
+/// `benches/terms.rs`); the rare cases stay in a cold function. The cold functions take
+/// components, not `Vec3`s: a `Vec3` argument is passed through a stack copy, written as
+/// 8 + 4 bytes, which the inlined hot path then read back as 4 + 8 (a store-forwarding
+/// stall on every call, even where the cold path is never taken).
+#[inline(always)]
 pub(crate) fn length_and_unit(v: Vec3) -> (Real, Vec3) {
     let len2 = v.length_squared();
     if (TINY..Real::INFINITY).contains(&len2) {
         let len = math::sqrt(len2);
         (len, v / len)
     } else {
-        length_and_unit_scaled(v)
+        length_and_unit_scaled(v.x, v.y, v.z)
     }
 }
 
 /// `v / ‖v‖`, or zero for the zero vector; NaN in, NaN out.
-#[inline]
+#[inline(always)]
 pub(crate) fn unit_or_zero(v: Vec3) -> Vec3 {
     length_and_unit(v).1
 }
@@ -35,7 +42,10 @@ pub(crate) fn unit_or_zero(v: Vec3) -> Vec3 {
 /// (exact for such magnitudes) and the length doubled, so the direction stays exact and
 /// the length becomes `+∞` only if it truly exceeds `Real::MAX`. Zero for equal points;
 /// NaN in, NaN out; an infinite point gives NaN (no single direction).
-#[inline]
+///
+/// Always inlined, as [`length_and_unit`]; everything but the common case is in
+/// [`length_and_unit_between_rare`].
+#[inline(always)]
 pub(crate) fn length_and_unit_between(to: Vec3, from: Vec3) -> (Real, Vec3) {
     let d = to - from;
     let len2 = d.length_squared();
@@ -43,8 +53,20 @@ pub(crate) fn length_and_unit_between(to: Vec3, from: Vec3) -> (Real, Vec3) {
         // The common case: one range check, as in `length_and_unit`.
         let len = math::sqrt(len2);
         (len, d / len)
-    } else if d.is_finite() || !(to.is_finite() && from.is_finite()) {
-        length_and_unit_scaled(d)
+    } else {
+        length_and_unit_between_rare(to.x, to.y, to.z, from.x, from.y, from.z)
+    }
+}
+
+/// [`length_and_unit_between`] where `‖to − from‖²` is outside `[TINY, ∞)`: tiny, huge,
+/// zero, infinite, NaN, or a finite difference that overflowed.
+#[cold]
+#[inline(never)]
+fn length_and_unit_between_rare(tx: Real, ty: Real, tz: Real, fx: Real, fy: Real, fz: Real) -> (Real, Vec3) {
+    let (to, from) = (Vec3::new(tx, ty, tz), Vec3::new(fx, fy, fz));
+    let d = to - from;
+    if d.is_finite() || !(to.is_finite() && from.is_finite()) {
+        length_and_unit_scaled(d.x, d.y, d.z)
     } else {
         overflowed_difference(to, from)
     }
@@ -59,7 +81,9 @@ fn overflowed_difference(to: Vec3, from: Vec3) -> (Real, Vec3) {
 
 /// The slow, exact-in-direction path for tiny, huge, zero, infinite and NaN vectors.
 #[cold]
-fn length_and_unit_scaled(v: Vec3) -> (Real, Vec3) {
+#[inline(never)]
+fn length_and_unit_scaled(x: Real, y: Real, z: Real) -> (Real, Vec3) {
+    let v = Vec3::new(x, y, z);
     if v.is_nan() {
         return (Real::NAN, Vec3::splat(Real::NAN));
     }

@@ -61,7 +61,9 @@ impl Attenuation {
     #[inline]
     #[must_use]
     pub fn factor(&self, d: Real) -> Real {
-        if self.linear == 0.0 && self.quadratic == 0.0 {
+        // `kl == 0 && kq == 0` as one integer test: both are ±0 exactly when the bits
+        // of both, sign shifted out, are zero (NaN and every other value have bits left).
+        if (self.linear.to_bits() | self.quadratic.to_bits()) << 1 == 0 {
             // No distance terms: independent of d, also at d = ∞. OpenGL's default
             // (kc = 1) needs no division: 1/1 = 1 exactly.
             return if self.constant == 1.0 { 1.0 } else { 1.0 / self.constant };

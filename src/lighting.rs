@@ -287,6 +287,7 @@ impl<'a> Lighting<'a> {
     /// assert_eq!(p.specular, Rgb::splat(0.5)); // H = N: the lobe is 1
     /// # Ok::<(), phong::MaterialError>(())
     /// ```
+    #[inline]
     #[must_use]
     pub fn shade_parts(&self, material: &Material, position: Vec3, normal: Vec3) -> ShadeParts {
         self.sum_lights(material, position, normal, |m, n, l, v, n_dot_l| match m.lobe {
@@ -343,18 +344,29 @@ impl<'a> Lighting<'a> {
         }
         // The lights' own ambient terms, in a loop of their own so that the common scene
         // (one-colour lights, ambient black) carries no extra sum through the loop above.
-        let light_ambient = if self.light_ambient { self.light_ambient_sum(position) } else { Rgb::BLACK };
-        ShadeParts {
-            ambient: material.emission + (self.ambient * material.ambient + light_ambient.mul_limit(material.ambient)),
-            diffuse: diffuse.mul_limit(material.diffuse),
-            specular: specular.mul_limit(material.specular),
-        }
+        let light_ambient =
+            if self.light_ambient { self.light_ambient_sum(position.x, position.y, position.z) } else { Rgb::BLACK };
+        // `sum.mul_limit(k)` (∞·0 → 0) for the three sums: the plain products, unless one
+        // of them is NaN (then their sum is NaN too, one test for all nine), where the
+        // products are taken again with the limit. Bit for bit `mul_limit`, which differs
+        // from the plain product only where that product is NaN.
+        let (a, d, s) = (light_ambient * material.ambient, diffuse * material.diffuse, specular * material.specular);
+        let (a, d, s) = if (a.r + a.g + a.b + d.r + d.g + d.b + s.r + s.g + s.b).is_nan() {
+            limit_products(material, light_ambient, diffuse, specular)
+        } else {
+            (a, d, s)
+        };
+        ShadeParts { ambient: material.emission + (self.ambient * material.ambient + a), diffuse: d, specular: s }
     }
 
     /// `Σᵢ fᵢ·Iaᵢ` over the lights that reach `position` (factor ≠ 0, direction defined):
     /// not gated by `N·L` (OpenGL: the light's ambient term has no `N·L` factor).
     #[cold]
-    fn light_ambient_sum(&self, position: Vec3) -> Rgb {
+    #[inline(never)]
+    /// Takes the position's components: a `Vec3` argument would be passed through a stack
+    /// copy that the inlined hot path reads back (see `direction.rs`).
+    fn light_ambient_sum(&self, x: Real, y: Real, z: Real) -> Rgb {
+        let position = Vec3::new(x, y, z);
         let mut sum = Rgb::BLACK;
         for light in self.lights {
             let incident = light.incident(position);
@@ -366,10 +378,19 @@ impl<'a> Lighting<'a> {
     }
 }
 
+/// The three sums times the material's `ka`, `kd`, `ks` with ∞·0 → 0 ([`Rgb::mul_limit`]):
+/// the rare case of [`Lighting::sum_lights`], where a plain product came out NaN.
+#[cold]
+#[inline(never)]
+fn limit_products(material: &Material, ambient: Rgb, diffuse: Rgb, specular: Rgb) -> (Rgb, Rgb, Rgb) {
+    (ambient.mul_limit(material.ambient), diffuse.mul_limit(material.diffuse), specular.mul_limit(material.specular))
+}
+
 /// A light's diffuse and specular contributions when its factor is `+∞` or NaN (an
 /// inverse-square light very close, or a NaN position): ∞·0 → 0, so a zero colour
 /// channel or a zero lobe adds nothing instead of NaN; NaN is kept.
 #[cold]
+#[inline(never)]
 fn infinite_factor(light: &Light, f: Real, n_dot_l: Real, lobe: Real) -> (Rgb, Rgb) {
     let diffuse = light.diffuse.mul_limit(Rgb::splat(f * n_dot_l.clamp(0.0, 1.0)));
     // A zero lobe adds exactly nothing (and skipping it avoids ∞·0); NaN is added.
@@ -380,12 +401,188 @@ fn infinite_factor(light: &Light, f: Real, n_dot_l: Real, lobe: Real) -> (Rgb, R
 // Hand-worked cases, including the course notes' examples (docs/model.md) and OpenGL's default state.
 #[cfg(test)]
 mod tests {
+    use super::super::light::{Attenuation, Source, Spot};
     use super::super::real::Real;
     use super::*;
     use crate::math;
 
     fn close(a: Rgb, b: Rgb, tol: Real) -> bool {
         (a - b).abs().max_channel() <= tol
+    }
+
+    /// The sum over lights as it was before the fast path (every guard inline, `mul_limit`
+    /// on every final product), kept verbatim as the reference: `sum_lights` must give its
+    /// bits on every input, the rare cases included (the batch's scalar path relies on it).
+    fn guarded_sum_lights<F>(
+        scene: &Lighting<'_>,
+        material: &Material,
+        position: Vec3,
+        normal: Vec3,
+        lobe: F,
+    ) -> ShadeParts
+    where
+        F: Fn(&Material, Vec3, Vec3, Vec3, Real) -> Real,
+    {
+        let normal = unit_or_zero(normal);
+        let v = scene.viewer.direction_if_normalized(position);
+        let (material, normal) = if scene.two_sided && normal.dot(v) < 0.0 {
+            (scene.back.unwrap_or(material), -normal)
+        } else {
+            (material, normal)
+        };
+        let specular_on = material.specular != Rgb::BLACK && v != Vec3::ZERO;
+        let mut diffuse = Rgb::BLACK;
+        let mut specular = Rgb::BLACK;
+        for light in scene.lights {
+            let incident = light.incident(position);
+            let l = incident.to_light;
+            let f = incident.factor;
+            let n_dot_l = normal.dot(l);
+            if n_dot_l <= 0.0 || f == 0.0 {
+                continue;
+            }
+            let lobe = if specular_on { lobe(material, normal, l, v, n_dot_l) } else { 0.0 };
+            if f < Real::INFINITY {
+                diffuse += light.diffuse * (f * n_dot_l.clamp(0.0, 1.0));
+                specular += light.specular * (f * lobe);
+            } else {
+                let (d, s) = infinite_factor(light, f, n_dot_l, lobe);
+                diffuse += d;
+                specular += s;
+            }
+        }
+        let light_ambient =
+            if scene.light_ambient { scene.light_ambient_sum(position.x, position.y, position.z) } else { Rgb::BLACK };
+        ShadeParts {
+            ambient: material.emission + (scene.ambient * material.ambient + light_ambient.mul_limit(material.ambient)),
+            diffuse: diffuse.mul_limit(material.diffuse),
+            specular: specular.mul_limit(material.specular),
+        }
+    }
+
+    /// Equal bits, or both NaN.
+    fn same(a: Rgb, b: Rgb) -> bool {
+        let eq = |x: Real, y: Real| x.to_bits() == y.to_bits() || (x.is_nan() && y.is_nan());
+        eq(a.r, b.r) && eq(a.g, b.g) && eq(a.b, b.b)
+    }
+
+    /// A number from the edges: ordinary values, ±0, tiny, huge, ±∞, NaN, or any bits.
+    fn edge_real() -> impl proptest::strategy::Strategy<Value = Real> {
+        use proptest::prelude::*;
+        prop_oneof![
+            4 => (-4.0 as Real)..4.0,
+            1 => Just(0.0 as Real),
+            1 => Just(-0.0 as Real),
+            1 => Just(1.0 as Real),
+            1 => Just(Real::MIN_POSITIVE),
+            1 => Just(1e-30 as Real),
+            1 => Just(Real::MAX / 2.0),
+            1 => Just(Real::INFINITY),
+            1 => Just(Real::NEG_INFINITY),
+            1 => Just(Real::NAN),
+            1 => any::<Real>(),
+        ]
+    }
+
+    fn edge_vec() -> impl proptest::strategy::Strategy<Value = Vec3> {
+        use proptest::prelude::*;
+        prop_oneof![
+            3 => ((-4.0 as Real)..4.0, (-4.0 as Real)..4.0, (-4.0 as Real)..4.0).prop_map(|(x, y, z)| Vec3::new(x, y, z)),
+            1 => (edge_real(), edge_real(), edge_real()).prop_map(|(x, y, z)| Vec3::new(x, y, z)),
+        ]
+    }
+
+    fn edge_rgb() -> impl proptest::strategy::Strategy<Value = Rgb> {
+        use proptest::prelude::*;
+        prop_oneof![
+            3 => ((0.0 as Real)..2.0, (0.0 as Real)..2.0, (0.0 as Real)..2.0).prop_map(|(r, g, b)| Rgb::new(r, g, b)),
+            1 => Just(Rgb::BLACK),
+            1 => (edge_real(), edge_real(), edge_real()).prop_map(|(r, g, b)| Rgb::new(r, g, b)),
+        ]
+    }
+
+    /// A light of any kind, with unvalidated fields (the struct is built directly), so
+    /// the rare paths (∞ and NaN factors, zero directions) are reached.
+    fn edge_light() -> impl proptest::strategy::Strategy<Value = Light> {
+        use proptest::prelude::*;
+        let source = prop_oneof![
+            edge_vec().prop_map(|d| Source::Directional { to_light: unit_or_zero(d) }),
+            edge_vec().prop_map(|p| Source::Point { position: p }),
+        ];
+        let attenuation = prop_oneof![
+            2 => Just(Attenuation::NONE),
+            1 => Just(Attenuation { constant: 0.0, linear: 0.0, quadratic: 1.0 }),
+            1 => Just(Attenuation { constant: 2.0, linear: -0.0, quadratic: 0.0 }),
+            1 => (edge_real(), edge_real(), edge_real()).prop_map(|(c, l, q)| Attenuation { constant: c, linear: l, quadratic: q }),
+        ];
+        let spot = prop_oneof![
+            2 => Just(None),
+            1 => (edge_vec(), (0.0 as Real)..1.5, (0.0 as Real)..8.0).prop_map(|(d, cutoff, e)| {
+                Some(Spot { direction: unit_or_zero(d), cutoff, cos_cutoff: math::cos(cutoff), exponent: e })
+            }),
+        ];
+        let colours = prop_oneof![
+            3 => edge_rgb().prop_map(|c| (Rgb::BLACK, c, c)),
+            1 => (edge_rgb(), edge_rgb(), edge_rgb()),
+        ];
+        (source, attenuation, spot, colours).prop_map(|(source, attenuation, spot, (ambient, diffuse, specular))| {
+            Light { source, ambient, diffuse, specular, attenuation, spot }
+        })
+    }
+
+    fn edge_material() -> impl proptest::strategy::Strategy<Value = Material> {
+        use proptest::prelude::*;
+        let lobe = prop_oneof![Just(Lobe::BlinnPhong), Just(Lobe::Phong)];
+        let shininess = prop_oneof![3 => (0.0 as Real)..100.0, 1 => edge_real()];
+        (edge_rgb(), edge_rgb(), edge_rgb(), edge_rgb(), shininess, lobe).prop_map(
+            |(ambient, diffuse, specular, emission, shininess, lobe)| Material {
+                ambient,
+                diffuse,
+                specular,
+                emission,
+                shininess,
+                lobe,
+            },
+        )
+    }
+
+    proptest::proptest! {
+        #![proptest_config(proptest::prelude::ProptestConfig::with_cases(4096))]
+
+        /// `shade_parts` (and `sum_lights` with any lobe, as the power kernels use it)
+        /// gives the guarded form's bits on every input: the fast path changes nothing.
+        #[test]
+        fn fast_path_matches_the_guarded_form_bit_for_bit(
+            lights in proptest::collection::vec(edge_light(), 0..5),
+            ambient in edge_rgb(),
+            (local, eye) in (proptest::bool::ANY, edge_vec()),
+            (two_sided, back) in (proptest::bool::ANY, proptest::option::of(edge_material())),
+            material in edge_material(),
+            position in edge_vec(),
+            normal in edge_vec(),
+            forced in edge_real(),
+        ) {
+            let viewer = if local { Viewer::Local(eye) } else { Viewer::Infinite(eye) };
+            let mut scene = Lighting::new(ambient, &lights, viewer).with_two_sided(two_sided);
+            if let Some(b) = back.as_ref() {
+                scene = scene.with_back_material(b);
+            }
+            let own = |m: &Material, n: Vec3, l: Vec3, v: Vec3, n_dot_l: Real| match m.lobe {
+                Lobe::BlinnPhong => blinn_phong_lit(n, l, v, m.shininess),
+                Lobe::Phong => phong_lit(n, l, v, n_dot_l, m.shininess),
+            };
+            let fast = scene.shade_parts(&material, position, normal);
+            let slow = guarded_sum_lights(&scene, &material, position, normal, own);
+            let ok = same(fast.ambient, slow.ambient) && same(fast.diffuse, slow.diffuse) && same(fast.specular, slow.specular);
+            proptest::prop_assert!(ok, "shade_parts {fast:?}, guarded {slow:?}");
+            proptest::prop_assert!(same(scene.shade(&material, position, normal), slow.total()));
+            // Any lobe value (a kernel's): NaN, 0, ∞ reach the rare paths of the sums.
+            let fixed = |_: &Material, _: Vec3, _: Vec3, _: Vec3, _: Real| forced;
+            let fast = scene.sum_lights(&material, position, normal, fixed);
+            let slow = guarded_sum_lights(&scene, &material, position, normal, fixed);
+            let ok = same(fast.ambient, slow.ambient) && same(fast.diffuse, slow.diffuse) && same(fast.specular, slow.specular);
+            proptest::prop_assert!(ok, "sum_lights {fast:?}, guarded {slow:?}, lobe {forced}");
+        }
     }
 
     #[test]

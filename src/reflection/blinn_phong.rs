@@ -54,14 +54,23 @@ pub(crate) fn blinn_phong_lit(n: Vec3, l: Vec3, v: Vec3, shininess: Real) -> Rea
     // N·H = N·(L + V) / ‖L + V‖: one division, no normalised H needed.
     let s = l + v;
     let len2 = s.length_squared();
-    let cos = if (TINY..Real::INFINITY).contains(&len2) { n.dot(s) / math::sqrt(len2) } else { n_dot_h_scaled(n, s) };
+    let cos = if (TINY..Real::INFINITY).contains(&len2) {
+        n.dot(s) / math::sqrt(len2)
+    } else {
+        n_dot_h_scaled(n.x, n.y, n.z, s.x, s.y, s.z)
+    };
     lobe_power(cos, shininess)
 }
 
 /// `N·normalize(s)` for `s = L + V` whose squared length under- or overflows, is zero
 /// (`L = −V`: returns 0, so the lobe is `0^n`) or is NaN (NaN in `s` or `N`: NaN).
+///
+/// Takes components, not `Vec3`s, so that the inlined hot path keeps its vectors in
+/// registers (see `direction.rs`).
 #[cold]
-fn n_dot_h_scaled(n: Vec3, s: Vec3) -> Real {
+#[inline(never)]
+fn n_dot_h_scaled(nx: Real, ny: Real, nz: Real, sx: Real, sy: Real, sz: Real) -> Real {
+    let (n, s) = (Vec3::new(nx, ny, nz), Vec3::new(sx, sy, sz));
     // A NaN normal must show even where H is undefined (L = −V gives 0 below).
     if s.is_nan() || n.is_nan() {
         return Real::NAN;
