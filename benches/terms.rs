@@ -6,9 +6,19 @@
 //!
 //! Run: `cargo bench --bench terms`. Each iteration evaluates 1024 samples. Before the
 //! criterion groups, an interleaved table prints `shade` / naive ratios measured in one run
-//! (rounds alternate the variants, the median per variant is kept), including the cost of
-//! normalising the normal inside the call (issue 15's "one normal policy"):
+//! (rounds alternate the variants, the minimum and median per variant are kept):
 //! `cargo bench --bench terms -- --ratios-only` prints the table alone.
+//!
+//! The work is not quite the same: `shade` normalises the normal (its contract takes a
+//! normal of any length, issue 15's "one normal policy"), the naive formula uses it as
+//! given (the inputs are unit). The headline ratio is against the naive formula as it is;
+//! the `naive+N` column is the naive formula with `N` normalised too (glam's `normalize`),
+//! to show what that part of the contract costs.
+//!
+//! `naive_shade` is always inlined, as `shade` is: left to the compiler it was called
+//! out of line in one build and inlined in the next (after an unrelated edit of this
+//! file), which moved the baseline by up to 1.6× (Blinn-Phong, one light: 56 ns against
+//! 35 ns per sample on the same machine).
 
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group};
 use glam::Vec3;
@@ -76,6 +86,7 @@ fn channels(c: Rgb) -> f32 {
 }
 
 /// A naive `shade`: the same formula written out directly with glam vectors as colours.
+#[inline(always)]
 fn naive_shade(ambient: Vec3, lights: &[(Vec3, Vec3)], eye: Vec3, m: &Material, p: Vec3, n: Vec3) -> Vec3 {
     let (ka, kd, ks): (Vec3, Vec3, Vec3) = (m.ambient().into(), m.diffuse().into(), m.specular().into());
     let v = (eye - p).normalize();
@@ -132,12 +143,12 @@ fn shade(c: &mut Criterion) {
     g.finish();
 }
 
-/// The interleaved ratio table: per lobe and light count, `shade`, `shade` of a normal
-/// normalised first (what normalising inside `shade` would cost), and the naive formula,
+/// The interleaved ratio table: per lobe and light count, the naive formula, `shade`, and
+/// the naive formula with the normal normalised (the same work as `shade`'s contract),
 /// timed in alternating rounds of about 0.1 ms each (short enough that most rounds run
 /// undisturbed on a loaded machine); the minimum over rounds in ns per sample (the least
 /// disturbed round, the usual estimator under contention), the median beside it, and the
-/// ratios of the minima to naive.
+/// ratios of the minima: `shade` to naive and `shade` to naive+N.
 fn ratios() {
     const ROUNDS: usize = 301;
     const REPS: usize = 2;
@@ -146,8 +157,8 @@ fn ratios() {
     let eye = Vec3::new(0.0, 0.0, 10.0);
     println!("shade vs naive, ns/sample: min (median) of {ROUNDS} interleaved rounds of {REPS}x{SAMPLES} samples");
     println!(
-        "{:<12} {:>6} {:>8} {:>8} {:>8} {:>8} {:>10}",
-        "lobe", "lights", "naive", "shade", "ratio", "+normal", "ratio"
+        "{:<12} {:>6} {:>16} {:>16} {:>7} {:>16} {:>7}",
+        "lobe", "lights", "naive", "shade", "ratio", "naive+N", "ratio"
     );
     // Every channel of the result is summed, in both: the naive function is inlined here,
     // and reading one channel would let the compiler drop the other two from it alone.
@@ -179,13 +190,19 @@ fn ratios() {
                     .sum()
             };
             let shade = || ns.iter().zip(&ps).map(|(&n, &p)| channels(scene.shade(&m, p, black_box(n)))).sum();
-            let normal =
-                || ns.iter().zip(&ps).map(|(&n, &p)| channels(scene.shade(&m, p, black_box(n).normalize()))).sum();
+            let naive_n = || {
+                ns.iter()
+                    .zip(&ps)
+                    .map(|(&n, &p)| {
+                        naive_shade(Vec3::splat(0.2), &raw, eye, &m, p, black_box(n).normalize()).element_sum()
+                    })
+                    .sum()
+            };
             let mut t = [Vec::new(), Vec::new(), Vec::new()];
             for _ in 0..ROUNDS {
                 t[0].push(time(&naive));
                 t[1].push(time(&shade));
-                t[2].push(time(&normal));
+                t[2].push(time(&naive_n));
             }
             let stats = |v: &mut Vec<f64>| {
                 v.sort_by(f64::total_cmp);
@@ -200,7 +217,7 @@ fn ratios() {
                 cell(b, bm),
                 b / a,
                 cell(c, cm),
-                c / a
+                b / c
             );
         }
     }

@@ -243,8 +243,8 @@ impl<'a> Lighting<'a> {
     ///
     /// - `position`: the point, in the same space as the lights and viewer;
     /// - `normal`: the surface normal there, pointing out of the surface, of any length:
-    ///   it is normalised here, as the batch path does (one normal policy; the cost is
-    ///   under 1 % of a call, see `benches/terms.rs`). A zero normal has no direction:
+    ///   it is normalised here, as the batch path does (one normal policy; its cost is
+    ///   the `naive+N` column of `benches/terms.rs`). A zero normal has no direction:
     ///   the point gets ambient and emission only.
     ///
     /// Output: unclamped (HDR) linear RGB, ≥ 0 for valid lights; call
@@ -307,8 +307,8 @@ impl<'a> Lighting<'a> {
         F: Fn(&Material, Vec3, Vec3, Vec3, Real) -> Real,
     {
         // One normal policy with the batch path: the normal is normalised here (any
-        // length; zero stays zero, so a zero normal is unlit; NaN stays NaN). It costs
-        // under 1 % of a one-light call (benches/terms.rs).
+        // length; zero stays zero, so a zero normal is unlit; NaN stays NaN). What it
+        // costs: the naive+N column of benches/terms.rs.
         let normal = unit_or_zero(normal);
         let v = self.viewer.direction_if_normalized(position);
         let (material, normal) = if self.two_sided && normal.dot(v) < 0.0 {
@@ -347,11 +347,12 @@ impl<'a> Lighting<'a> {
         let light_ambient =
             if self.light_ambient { self.light_ambient_sum(position.x, position.y, position.z) } else { Rgb::BLACK };
         // `sum.mul_limit(k)` (∞·0 → 0) for the three sums: the plain products, unless one
-        // of them is NaN (then their sum is NaN too, one test for all nine), where the
+        // of them is NaN (then their sum is NaN too, one test for all nine, summed as a
+        // tree so that the test is resolved soon after the products), where the
         // products are taken again with the limit. Bit for bit `mul_limit`, which differs
         // from the plain product only where that product is NaN.
         let (a, d, s) = (light_ambient * material.ambient, diffuse * material.diffuse, specular * material.specular);
-        let (a, d, s) = if (a.r + a.g + a.b + d.r + d.g + d.b + s.r + s.g + s.b).is_nan() {
+        let (a, d, s) = if (((a.r + a.g) + (a.b + d.r)) + ((d.g + d.b) + (s.r + s.g)) + s.b).is_nan() {
             limit_products(material, light_ambient, diffuse, specular)
         } else {
             (a, d, s)
@@ -401,10 +402,15 @@ fn infinite_factor(light: &Light, f: Real, n_dot_l: Real, lobe: Real) -> (Rgb, R
 // Hand-worked cases, including the course notes' examples (docs/model.md) and OpenGL's default state.
 #[cfg(test)]
 mod tests {
+    // `prop_oneof!` expands to `vec!`, which a `no_std` build (the libm feature set)
+    // does not have in scope.
+    #[cfg(not(feature = "std"))]
+    extern crate std;
     use super::super::light::{Attenuation, Source, Spot};
     use super::super::real::Real;
     use super::*;
     use crate::math;
+    use std::vec;
 
     fn close(a: Rgb, b: Rgb, tol: Real) -> bool {
         (a - b).abs().max_channel() <= tol
