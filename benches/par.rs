@@ -1,6 +1,7 @@
 //! Criterion bench of `batch::par_shade` (the `rayon` feature) against the serial
-//! `batch::shade` on 2²⁰ samples, in the batch scenario's uniform scene (sun, infinite eye)
-//! and a local one (point light with attenuation, local eye), both at `Precision::Srgb8`.
+//! `batch::shade` on 2²⁰ samples, in the batch scenario's uniform scene (sun, infinite eye),
+//! a local one (point light with attenuation, local eye) and a five-light one (four point
+//! lights and a spot, local eye), all at `Precision::Srgb8`.
 //!
 //! `cargo bench --features rayon --bench par`. Target (issue 11): ≥ 1.8× serial on 2 cores.
 
@@ -36,9 +37,16 @@ fn bench(c: &mut Criterion) {
         .unwrap();
     let sun = [Light::directional(Vec3::ONE, Rgb::WHITE)];
     let point = [Light::point(Vec3::new(1.0, 2.0, 3.0), Rgb::WHITE).with_attenuation(1.0, 0.1, 0.01).unwrap()];
+    // Five lights (four points and a spot): the loop's arithmetic, not the memory traffic,
+    // sets the time, which is where a second core can help most.
+    let attenuated = |at: Vec3| Light::point(at, Rgb::WHITE).with_attenuation(1.0, 0.1, 0.01).unwrap();
+    let mut five: Vec<Light> = (0..4).map(|i| attenuated(Vec3::new(1.0 - i as f32, 2.0, 3.0))).collect();
+    five.push(attenuated(Vec3::new(0.0, 0.0, 3.0)).with_spot(Vec3::NEG_Z, 0.6, 8.0).unwrap());
+    let eye = Viewer::Local(Vec3::new(0.0, 0.0, 4.0));
     let scenes = [
         ("sun, infinite eye", Lighting::new(Rgb::splat(0.1), &sun, Viewer::Infinite(Vec3::Z))),
-        ("point light, local eye", Lighting::new(Rgb::splat(0.1), &point, Viewer::Local(Vec3::new(0.0, 0.0, 4.0)))),
+        ("point light, local eye", Lighting::new(Rgb::splat(0.1), &point, eye)),
+        ("4 points + spot, local eye", Lighting::new(Rgb::splat(0.1), &five, eye)),
     ];
     let normals = Soa3 { x: &n[0], y: &n[1], z: &n[2] };
     let positions = Soa3 { x: &p[0], y: &p[1], z: &p[2] };
