@@ -35,7 +35,36 @@ fn dispatch<K: PowerKernel>(scene: &Scene<'_>, kernel: &K, samples: Samples<'_>,
 
 /// Runs the loop `which` asks for, or the best one (lengths already checked by the caller);
 /// `false` if `which` was not available and the best one ran instead.
+///
+/// A run-time [`Kernel`](crate::power::Kernel) runs the loop of the concrete kernel it holds
+/// ([`PowerKernel::visit_concrete`]): the same code, hence the same bits, as passing that
+/// kernel itself, with the common scene's own copy of the loop, and no copies of the loop
+/// for the enum to build.
+#[inline]
 pub(super) fn run<K: PowerKernel>(
+    which: Loop,
+    scene: &Scene<'_>,
+    kernel: &K,
+    samples: Samples<'_>,
+    out: SoaRgbMut<'_>,
+) -> bool {
+    struct Run<'a, 's, 'o> {
+        which: Loop,
+        scene: &'a Scene<'s>,
+        samples: Samples<'s>,
+        out: SoaRgbMut<'o>,
+    }
+    impl crate::power::KernelVisitor for Run<'_, '_, '_> {
+        type Output = bool;
+        fn visit<C: PowerKernel>(self, kernel: &C) -> bool {
+            run_concrete(self.which, self.scene, kernel, self.samples, self.out)
+        }
+    }
+    kernel.visit_concrete(Run { which, scene, samples, out })
+}
+
+/// [`run`] for a kernel type that is its own concrete kernel.
+fn run_concrete<K: PowerKernel>(
     which: Loop,
     scene: &Scene<'_>,
     kernel: &K,

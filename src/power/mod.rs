@@ -128,6 +128,30 @@ pub trait PowerKernel: Copy + core::fmt::Debug {
     /// that one (and [`Shape::Opaque`]): an implementation detail, like `shape`.
     #[doc(hidden)]
     const SHAPE_KIND: u8 = Shape::KIND_OPAQUE;
+
+    /// Calls `visitor` with the concrete kernel behind `self`: `self` itself for every kernel
+    /// type but the run-time [`Kernel`] enum, which passes the kernel it holds. The batch path
+    /// uses it so that a `Kernel` runs the loop compiled for its concrete type (with the
+    /// common scene's own copy) instead of a copy for the enum: an implementation detail,
+    /// like `shape`.
+    #[doc(hidden)]
+    #[inline(always)]
+    fn visit_concrete<V: KernelVisitor>(&self, visitor: V) -> V::Output
+    where
+        Self: Sized,
+    {
+        visitor.visit(self)
+    }
+}
+
+/// What [`PowerKernel::visit_concrete`] calls: a generic function over the kernel type, as a
+/// trait (Rust has no generic closures). An implementation detail of the batch path.
+#[doc(hidden)]
+pub trait KernelVisitor {
+    /// What the visit returns.
+    type Output;
+    /// Called once, with the concrete kernel.
+    fn visit<K: PowerKernel>(self, kernel: &K) -> Self::Output;
 }
 
 /// A kernel's computation in a form the batch path can inline into explicit vector code

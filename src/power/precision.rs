@@ -191,6 +191,20 @@ impl PowerKernel for Kernel {
         }
     }
     const SHAPE_KIND: u8 = super::Shape::KIND_ANY;
+    #[inline(always)]
+    fn visit_concrete<V: super::KernelVisitor>(&self, visitor: V) -> V::Output {
+        match self {
+            Kernel::Exact(k) => visitor.visit(k),
+            Kernel::IntegerWide(k) => visitor.visit(k),
+            Kernel::Integer(k) => visitor.visit(k),
+            Kernel::PolyWide(k) => visitor.visit(k),
+            Kernel::PolyFine(k) => visitor.visit(k),
+            Kernel::PolyFast(k) => visitor.visit(k),
+            Kernel::Table(k) => visitor.visit(k),
+            Kernel::Schlick(k) => visitor.visit(k),
+            Kernel::SphericalGaussian(k) => visitor.visit(k),
+        }
+    }
 }
 
 /// What the shaded result is written to, which fixes how accurate the power must be.
