@@ -52,10 +52,16 @@ impl Gouraud {
     /// ```
     #[must_use]
     pub fn new(lighting: &Lighting<'_>, material: &Material, triangle: &Triangle) -> Gouraud {
-        let (n, _) = triangle.unit_normals();
-        let p = triangle.positions;
-        // `shade_parts(..).total()` is `shade(..)` bit for bit.
-        let parts = [0, 1, 2].map(|i| lighting.shade_parts(material, p[i], n[i]));
+        let ([n0, n1, n2], _) = triangle.unit_normals();
+        let [p0, p1, p2] = triangle.positions;
+        // `shade_parts(..).total()` is `shade(..)` bit for bit. Written out rather than as
+        // `[0, 1, 2].map(|i| …p[i]…)`: with `shade_parts` inlined, the optimiser no longer
+        // proved those indices in range, and the no-panic proof failed.
+        let parts = [
+            lighting.shade_parts(material, p0, n0),
+            lighting.shade_parts(material, p1, n1),
+            lighting.shade_parts(material, p2, n2),
+        ];
         Gouraud { colors: parts.map(|q| q.total()), parts }
     }
 
