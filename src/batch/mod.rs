@@ -341,8 +341,10 @@ impl<'a> Samples<'a> {
 
     /// The samples `range` of every slice (lengths already checked equal).
     fn slice(&self, range: core::ops::Range<usize>) -> Samples<'a> {
-        let v = |s: Soa3<'a>| Soa3 { x: &s.x[range.clone()], y: &s.y[range.clone()], z: &s.z[range.clone()] };
-        let c = |s: SoaRgb<'a>| SoaRgb { r: &s.r[range.clone()], g: &s.g[range.clone()], b: &s.b[range.clone()] };
+        // In range (lengths are checked first); empty otherwise, never a panic (no-panic/).
+        let cut = |x: &'a [f32]| x.get(range.clone()).unwrap_or_default();
+        let v = |s: Soa3<'a>| Soa3 { x: cut(s.x), y: cut(s.y), z: cut(s.z) };
+        let c = |s: SoaRgb<'a>| SoaRgb { r: cut(s.r), g: cut(s.g), b: cut(s.b) };
         Samples {
             normals: v(self.normals),
             positions: self.positions.map(v),

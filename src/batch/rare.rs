@@ -26,14 +26,16 @@ pub(super) fn unit(n: Vec3) -> Vec3 {
 #[cold]
 #[inline(never)]
 pub(super) fn sample<K: PowerKernel>(scene: &Scene<'_>, kernel: &K, samples: &Samples<'_>, i: usize) -> Rgb {
+    // `i` is in range (lengths checked); NaN past the end, never a panic (no-panic/).
+    let get = |s: &[f32]| s.get(i).copied().unwrap_or(f32::NAN);
     let n = samples.normals;
-    let normal = unit(Vec3::new(n.x[i], n.y[i], n.z[i]));
-    let p = samples.positions.map_or(Vec3::ZERO, |p| Vec3::new(p.x[i], p.y[i], p.z[i]));
+    let normal = unit(Vec3::new(get(n.x), get(n.y), get(n.z)));
+    let p = samples.positions.map_or(Vec3::ZERO, |p| Vec3::new(get(p.x), get(p.y), get(p.z)));
     let parts = scene.lighting.shade_parts_with(kernel, &scene.material, p, normal);
     if samples.diffuse.is_none() && samples.specular.is_none() {
         return parts.total();
     }
-    let at = |c: Option<super::SoaRgb<'_>>| c.map_or(Rgb::WHITE, |c| Rgb::new(c.r[i], c.g[i], c.b[i]));
+    let at = |c: Option<super::SoaRgb<'_>>| c.map_or(Rgb::WHITE, |c| Rgb::new(get(c.r), get(c.g), get(c.b)));
     parts.ambient + parts.diffuse.mul_limit(at(samples.diffuse)) + parts.specular.mul_limit(at(samples.specular))
 }
 
@@ -51,10 +53,15 @@ pub(super) fn redo<K: PowerKernel>(
     fine: &[u32],
     w: usize,
 ) {
+    // Indices in range by the callers (no-panic/ proves no path panics): `w ≥ 1` (a lane
+    // count), `fine` holds `len / w` words, `at + len` is within the slices.
+    let w = w.max(1);
     for j in 0..len {
-        if fine[j / w] & (1 << (j % w)) == 0 {
+        if fine.get(j / w).is_some_and(|f| f & (1 << (j % w)) == 0) {
             let c = sample(scene, kernel, samples, at + j);
-            (out.r[at + j], out.g[at + j], out.b[at + j]) = (c.r, c.g, c.b);
+            if let (Some(r), Some(g), Some(b)) = (out.r.get_mut(at + j), out.g.get_mut(at + j), out.b.get_mut(at + j)) {
+                (*r, *g, *b) = (c.r, c.g, c.b);
+            }
         }
     }
 }
@@ -64,8 +71,9 @@ pub(super) fn redo<K: PowerKernel>(
 #[cold]
 #[inline(never)]
 pub(super) fn all<K: PowerKernel>(scene: &Scene<'_>, kernel: &K, samples: &Samples<'_>, out: &mut SoaRgbMut<'_>) {
-    for i in 0..out.r.len() {
+    // The three outputs have one length (checked by the callers).
+    for (i, ((r, g), b)) in out.r.iter_mut().zip(out.g.iter_mut()).zip(out.b.iter_mut()).enumerate() {
         let c = sample(scene, kernel, samples, i);
-        (out.r[i], out.g[i], out.b[i]) = (c.r, c.g, c.b);
+        (*r, *g, *b) = (c.r, c.g, c.b);
     }
 }
