@@ -904,14 +904,13 @@ fn whole_steps<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: boo
     let all = if I::W == 32 { u32::MAX } else { (1 << I::W) - 1 };
     // All slices cut to one length, so the compiler can drop the bounds checks.
     let len = out.r.len();
-    let samples = samples.slice(0..len);
+    // Out of range never happens (lengths are checked first); returning then, rather than
+    // falling back to empty slices, keeps every length exactly `len` for the optimiser.
+    let samples = samples.try_slice(0..len)?;
     let (normals, positions) = (samples.normals, samples.positions);
     let SoaRgbMut { r, g, b } = out;
-    let mut out = SoaRgbMut {
-        r: r.get_mut(..len).unwrap_or_default(),
-        g: g.get_mut(..len).unwrap_or_default(),
-        b: b.get_mut(..len).unwrap_or_default(),
-    };
+    let (Some(r), Some(g), Some(b)) = (r.get_mut(..len), g.get_mut(..len), b.get_mut(..len)) else { return None };
+    let mut out = SoaRgbMut { r, g, b };
     let mut at = 0;
     while at + step <= len {
         let mut r = Regs::<I, U> { n: [[zero; U]; 3], p: [[zero; U]; 3] };
