@@ -186,16 +186,13 @@ impl<const FMA: bool> Isa for Portable<FMA> {
     }
     #[inline(always)]
     fn load(self, s: &[f32]) -> [f32; PW] {
-        // The loops pass whole registers; a shorter slice (never passed) would load zeros,
-        // so no path here can panic (the no-panic proof).
-        s.first_chunk::<PW>().copied().unwrap_or([0.0; PW])
+        let mut a = [0.0; PW];
+        a.copy_from_slice(&s[..PW]);
+        a
     }
     #[inline(always)]
     fn store(self, s: &mut [f32], v: [f32; PW]) {
-        // As `load`: a slice shorter than a register (never passed) is left alone.
-        if let Some(d) = s.first_chunk_mut::<PW>() {
-            *d = v;
-        }
+        s[..PW].copy_from_slice(&v);
     }
     #[inline(always)]
     fn mul(self, a: [f32; PW], b: [f32; PW]) -> [f32; PW] {

@@ -26,16 +26,14 @@ pub(super) fn unit(n: Vec3) -> Vec3 {
 #[cold]
 #[inline(never)]
 pub(super) fn sample<K: PowerKernel>(scene: &Scene<'_>, kernel: &K, samples: &Samples<'_>, i: usize) -> Rgb {
-    // `i` is in range (lengths checked); NaN past the end, never a panic (no-panic/).
-    let get = |s: &[f32]| s.get(i).copied().unwrap_or(f32::NAN);
     let n = samples.normals;
-    let normal = unit(Vec3::new(get(n.x), get(n.y), get(n.z)));
-    let p = samples.positions.map_or(Vec3::ZERO, |p| Vec3::new(get(p.x), get(p.y), get(p.z)));
+    let normal = unit(Vec3::new(n.x[i], n.y[i], n.z[i]));
+    let p = samples.positions.map_or(Vec3::ZERO, |p| Vec3::new(p.x[i], p.y[i], p.z[i]));
     let parts = scene.lighting.shade_parts_with(kernel, &scene.material, p, normal);
     if samples.diffuse.is_none() && samples.specular.is_none() {
         return parts.total();
     }
-    let at = |c: Option<super::SoaRgb<'_>>| c.map_or(Rgb::WHITE, |c| Rgb::new(get(c.r), get(c.g), get(c.b)));
+    let at = |c: Option<super::SoaRgb<'_>>| c.map_or(Rgb::WHITE, |c| Rgb::new(c.r[i], c.g[i], c.b[i]));
     parts.ambient + parts.diffuse.mul_limit(at(samples.diffuse)) + parts.specular.mul_limit(at(samples.specular))
 }
 
@@ -53,15 +51,10 @@ pub(super) fn redo<K: PowerKernel>(
     fine: &[u32],
     w: usize,
 ) {
-    // Indices in range by the callers (no-panic/ proves no path panics): `w ≥ 1` (a lane
-    // count), `fine` holds `len / w` words, `at + len` is within the slices.
-    let w = w.max(1);
     for j in 0..len {
-        if fine.get(j / w).is_some_and(|f| f & (1 << (j % w)) == 0) {
+        if fine[j / w] & (1 << (j % w)) == 0 {
             let c = sample(scene, kernel, samples, at + j);
-            if let (Some(r), Some(g), Some(b)) = (out.r.get_mut(at + j), out.g.get_mut(at + j), out.b.get_mut(at + j)) {
-                (*r, *g, *b) = (c.r, c.g, c.b);
-            }
+            (out.r[at + j], out.g[at + j], out.b[at + j]) = (c.r, c.g, c.b);
         }
     }
 }
@@ -71,9 +64,8 @@ pub(super) fn redo<K: PowerKernel>(
 #[cold]
 #[inline(never)]
 pub(super) fn all<K: PowerKernel>(scene: &Scene<'_>, kernel: &K, samples: &Samples<'_>, out: &mut SoaRgbMut<'_>) {
-    // The three outputs have one length (checked by the callers).
-    for (i, ((r, g), b)) in out.r.iter_mut().zip(out.g.iter_mut()).zip(out.b.iter_mut()).enumerate() {
+    for i in 0..out.r.len() {
         let c = sample(scene, kernel, samples, i);
-        (*r, *g, *b) = (c.r, c.g, c.b);
+        (out.r[i], out.g[i], out.b[i]) = (c.r, c.g, c.b);
     }
 }

@@ -494,12 +494,10 @@ fn block<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool, con
     let mut extra = [None; 1];
     let count = if S { ctx.lamps.len() } else { ctx.lamps.len() + ctx.more.len() };
     for idx in 0..count {
-        let lp = if let Some(&l) = ctx.lamps.get(idx) {
-            l
+        let lp = if idx < ctx.lamps.len() {
+            ctx.lamps[idx]
         } else {
-            // `idx < lamps.len() + more.len()`: the light is always there.
-            let Some(light) = ctx.more.get(idx - ctx.lamps.len()) else { continue };
-            extra[0] = lamp(&prepare(light, scene.viewer, &scene.material), scene.viewer);
+            extra[0] = lamp(&prepare(&ctx.more[idx - ctx.lamps.len()], scene.viewer, &scene.material), scene.viewer);
             match extra[0] {
                 Some(l) => l,
                 None => continue,
@@ -631,11 +629,11 @@ fn block<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool, con
                 // A colour not given is 1: `fma(s, 1, x) = s + x`, the same bits.
                 let i = albedo.1 + u * I::W;
                 let d = match albedo.0[0] {
-                    Some(a) => isa.fmadd(diff[c][u], isa.load(from(channel(a, c), i)), amb[c][u]),
+                    Some(a) => isa.fmadd(diff[c][u], isa.load(&channel(a, c)[i..]), amb[c][u]),
                     None => isa.add(diff[c][u], amb[c][u]),
                 };
                 let s = match albedo.0[1] {
-                    Some(a) => isa.fmadd(spec[c][u], isa.load(from(channel(a, c), i)), d),
+                    Some(a) => isa.fmadd(spec[c][u], isa.load(&channel(a, c)[i..]), d),
                     None => isa.add(spec[c][u], d),
                 };
                 o[c][u] = if !S && ctx.light_ambient { isa.add(s, lamb[c][u]) } else { s };
@@ -663,18 +661,6 @@ fn channel(a: SoaRgb<'_>, c: usize) -> &[f32] {
     }
 }
 
-/// `&s[i..]`, empty past the end (the loops never go there: no panic path).
-#[inline(always)]
-fn from(s: &[f32], i: usize) -> &[f32] {
-    s.get(i..).unwrap_or_default()
-}
-
-/// `&mut s[i..]`, empty past the end (as [`from`]).
-#[inline(always)]
-fn from_mut(s: &mut [f32], i: usize) -> &mut [f32] {
-    s.get_mut(i..).unwrap_or_default()
-}
-
 fn rgb(c: crate::Rgb) -> [f32; 3] {
     [c.r, c.g, c.b]
 }
@@ -682,9 +668,7 @@ fn rgb(c: crate::Rgb) -> [f32; 3] {
 /// The sub-slices `at..at + len` of the inputs and outputs.
 fn part<'a>(s: Samples<'a>, out: &'a mut SoaRgbMut<'_>, at: usize, len: usize) -> (Samples<'a>, SoaRgbMut<'a>) {
     let r = at..at + len;
-    // In range (the callers' lengths are checked); an empty part otherwise, never a panic.
-    let o = |c: &'a mut [f32]| c.get_mut(r.clone()).unwrap_or_default();
-    (s.slice(r.clone()), SoaRgbMut { r: o(out.r), g: o(out.g), b: o(out.b) })
+    (s.slice(r.clone()), SoaRgbMut { r: &mut out.r[r.clone()], g: &mut out.g[r.clone()], b: &mut out.b[r] })
 }
 
 /// Prepares the lights once, then runs the loop over the whole iterations and the padded tail.
@@ -713,17 +697,13 @@ fn run<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool>(
                 // A directional light's ambient part is the same for every sample.
                 ambient += l.w.ambient;
             }
-            // At most `PREPARED` lights are prepared, so there is always a slot.
-            if let Some(slot) = lamps.get_mut(count) {
-                *slot = l;
-                count += 1;
-            }
+            lamps[count] = l;
+            count += 1;
         }
     }
     // A directional light's ambient part is in `ambient`; only point lights' per sample.
     let light_ambient =
         scene.light_ambient && scene.lights.iter().any(|l| matches!(l.source(), crate::Source::Point { .. }));
-    let count = count.min(PREPARED);
     for l in &mut lamps[..count] {
         if !l.point {
             l.w.ambient = crate::Rgb::BLACK;
@@ -814,13 +794,9 @@ fn padded<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool, co
     let r = at..at + len;
     let fill = |s: Soa3<'_>, pad: [f32; 3]| {
         let mut a = [[pad[0]; MAX_STEP], [pad[1]; MAX_STEP], [pad[2]; MAX_STEP]];
-        // `len < W·U ≤ MAX_STEP` samples in range (zip, not `copy_from_slice`: no length
-        // check left to panic).
-        for (a, s) in a.iter_mut().zip([s.x, s.y, s.z]) {
-            for (a, s) in a.iter_mut().zip(s.get(r.clone()).unwrap_or_default()) {
-                *a = *s;
-            }
-        }
+        a[0][..len].copy_from_slice(&s.x[r.clone()]);
+        a[1][..len].copy_from_slice(&s.y[r.clone()]);
+        a[2][..len].copy_from_slice(&s.z[r.clone()]);
         a
     };
     let n = fill(samples.normals, [0.0, 0.0, 1.0]);
@@ -837,11 +813,9 @@ fn padded<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool, co
     let o = SoaRgbMut { r: &mut rr[..step], g: &mut g[..step], b: &mut b[..step] };
     let fine =
         isa.vectorize(Steps::<I, U, K, P, A, S> { isa, ctx, scene, kernel, samples: padded, out: o, tail: true });
-    for (o, t) in [&mut *out.r, &mut *out.g, &mut *out.b].into_iter().zip([&rr, &g, &b]) {
-        for (o, t) in o.get_mut(r.clone()).unwrap_or_default().iter_mut().zip(t) {
-            *o = *t;
-        }
-    }
+    out.r[r.clone()].copy_from_slice(&rr[..len]);
+    out.g[r.clone()].copy_from_slice(&g[..len]);
+    out.b[r].copy_from_slice(&b[..len]);
     if let Some(fine) = fine {
         let (s, mut o) = part(samples, out, at, len);
         rare::redo(scene, kernel, &s, &mut o, 0, len, &fine, I::W);
@@ -904,34 +878,30 @@ fn whole_steps<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: boo
     let all = if I::W == 32 { u32::MAX } else { (1 << I::W) - 1 };
     // All slices cut to one length, so the compiler can drop the bounds checks.
     let len = out.r.len();
-    // Out of range never happens (lengths are checked first); returning then, rather than
-    // falling back to empty slices, keeps every length exactly `len` for the optimiser.
-    let samples = samples.try_slice(0..len)?;
+    let samples = samples.slice(0..len);
     let (normals, positions) = (samples.normals, samples.positions);
-    let SoaRgbMut { r, g, b } = out;
-    let (Some(r), Some(g), Some(b)) = (r.get_mut(..len), g.get_mut(..len), b.get_mut(..len)) else { return None };
-    let mut out = SoaRgbMut { r, g, b };
+    let mut out = SoaRgbMut { r: &mut out.r[..len], g: &mut out.g[..len], b: &mut out.b[..len] };
     let mut at = 0;
     while at + step <= len {
         let mut r = Regs::<I, U> { n: [[zero; U]; 3], p: [[zero; U]; 3] };
         for u in 0..U {
             let i = at + u * I::W;
-            r.n[0][u] = isa.load(from(normals.x, i));
-            r.n[1][u] = isa.load(from(normals.y, i));
-            r.n[2][u] = isa.load(from(normals.z, i));
+            r.n[0][u] = isa.load(&normals.x[i..]);
+            r.n[1][u] = isa.load(&normals.y[i..]);
+            r.n[2][u] = isa.load(&normals.z[i..]);
             if let Some(p) = positions {
-                r.p[0][u] = isa.load(from(p.x, i));
-                r.p[1][u] = isa.load(from(p.y, i));
-                r.p[2][u] = isa.load(from(p.z, i));
+                r.p[0][u] = isa.load(&p.x[i..]);
+                r.p[1][u] = isa.load(&p.y[i..]);
+                r.p[2][u] = isa.load(&p.z[i..]);
             }
         }
         let (o, fine) =
             block::<I, U, K, P, A, S>(isa, ctx, scene, kernel, &r, ([samples.diffuse, samples.specular], at));
         for u in 0..U {
             let i = at + u * I::W;
-            isa.store(from_mut(out.r, i), o[0][u]);
-            isa.store(from_mut(out.g, i), o[1][u]);
-            isa.store(from_mut(out.b, i), o[2][u]);
+            isa.store(&mut out.r[i..], o[0][u]);
+            isa.store(&mut out.g[i..], o[1][u]);
+            isa.store(&mut out.b[i..], o[2][u]);
         }
         if fine != [all; U] {
             if tail {

@@ -59,14 +59,12 @@ impl Isa for V4 {
     }
     #[inline(always)]
     fn load(self, s: &[f32]) -> __m512 {
-        // A slice shorter than a register (never passed) loads zeros: no panic path.
-        cast(s.first_chunk::<16>().copied().unwrap_or([0.0; 16]))
+        let a: [f32; 16] = s[..16].try_into().unwrap_or([0.0; 16]);
+        cast(a)
     }
     #[inline(always)]
     fn store(self, s: &mut [f32], v: __m512) {
-        if let Some(d) = s.first_chunk_mut::<16>() {
-            *d = cast::<__m512, [f32; 16]>(v);
-        }
+        s[..16].copy_from_slice(&cast::<__m512, [f32; 16]>(v));
     }
     #[inline(always)]
     fn mul(self, a: __m512, b: __m512) -> __m512 {
@@ -215,14 +213,12 @@ impl Isa for V3 {
     }
     #[inline(always)]
     fn load(self, s: &[f32]) -> __m256 {
-        // A slice shorter than a register (never passed) loads zeros: no panic path.
-        cast(s.first_chunk::<8>().copied().unwrap_or([0.0; 8]))
+        let a: [f32; 8] = s[..8].try_into().unwrap_or([0.0; 8]);
+        cast(a)
     }
     #[inline(always)]
     fn store(self, s: &mut [f32], v: __m256) {
-        if let Some(d) = s.first_chunk_mut::<8>() {
-            *d = cast::<__m256, [f32; 8]>(v);
-        }
+        s[..8].copy_from_slice(&cast::<__m256, [f32; 8]>(v));
     }
     #[inline(always)]
     fn mul(self, a: __m256, b: __m256) -> __m256 {

@@ -115,11 +115,9 @@ impl<'a> Span<'a> {
 
     /// Samples `start..end` of every slice (lengths already checked).
     fn slice(&self, start: usize, end: usize) -> Span<'a> {
-        // In range; empty otherwise, never a panic (the no-panic proof, no-panic/).
-        let cut = |x: &'a [f32]| x.get(start..end).unwrap_or_default();
-        let c = |s: SoaRgb<'a>| SoaRgb { r: cut(s.r), g: cut(s.g), b: cut(s.b) };
+        let c = |s: SoaRgb<'a>| SoaRgb { r: &s.r[start..end], g: &s.g[start..end], b: &s.b[start..end] };
         Span {
-            bary: Soa3 { x: cut(self.bary.x), y: cut(self.bary.y), z: cut(self.bary.z) },
+            bary: Soa3 { x: &self.bary.x[start..end], y: &self.bary.y[start..end], z: &self.bary.z[start..end] },
             diffuse: self.diffuse.map(c),
             specular: self.specular.map(c),
         }
@@ -422,13 +420,11 @@ fn gouraud([c0, c1, c2]: [Rgb; 3], bary: Soa3<'_>, out: SoaRgbMut<'_>) {
     }
     // `Gouraud::at`'s cold path: where the mix is NaN (a vertex colour ∞ times a weight 0),
     // `∞·0 → 0` channel by channel, the same operations as `Gouraud::at_limit`.
-    // (Zipped, not indexed: every length is checked equal, and no index is left to panic.)
-    let w = bary.x.iter().zip(bary.y).zip(bary.z);
-    for (((r, g), b), ((&w0, &w1), &w2)) in r.iter_mut().zip(g.iter_mut()).zip(b.iter_mut()).zip(w) {
-        if r.is_nan() || g.is_nan() || b.is_nan() {
-            let w = Vec3::new(w0, w1, w2);
+    for i in 0..r.len() {
+        if r[i].is_nan() || g[i].is_nan() || b[i].is_nan() {
+            let w = Vec3::new(bary.x[i], bary.y[i], bary.z[i]);
             let c = c0.mul_limit(Rgb::splat(w.x)) + c1.mul_limit(Rgb::splat(w.y)) + c2.mul_limit(Rgb::splat(w.z));
-            (*r, *g, *b) = (c.r, c.g, c.b);
+            (r[i], g[i], b[i]) = (c.r, c.g, c.b);
         }
     }
 }
@@ -437,9 +433,8 @@ fn gouraud([c0, c1, c2]: [Rgb; 3], bary: Soa3<'_>, out: SoaRgbMut<'_>) {
 /// albedo 1 where none is given.
 #[inline(always)]
 fn textured(ambient: f32, diffuse: f32, specular: f32, a_d: Option<&[f32]>, a_s: Option<&[f32]>, i: usize) -> f32 {
-    // `i` is in range (lengths checked); albedo 1 past the end, never a panic.
-    let d = a_d.map_or(diffuse, |a| a.get(i).copied().unwrap_or(1.0) * diffuse);
-    let s = a_s.map_or(specular, |a| a.get(i).copied().unwrap_or(1.0) * specular);
+    let d = a_d.map_or(diffuse, |a| a[i] * diffuse);
+    let s = a_s.map_or(specular, |a| a[i] * specular);
     ambient + d + s
 }
 
@@ -470,14 +465,12 @@ fn flat_textured(parts: &ShadeParts, span: &Span<'_>, out: SoaRgbMut<'_>) {
 fn gouraud_textured(parts: &[ShadeParts; 3], span: &Span<'_>, out: SoaRgbMut<'_>) {
     let (a_d, a_s) = (channels(span.diffuse), channels(span.specular));
     let w = span.bary;
+    let lerp = |v: [f32; 3], i: usize| v[0] * w.x[i] + v[1] * w.y[i] + v[2] * w.z[i];
     for (c, o) in [out.r, out.g, out.b].into_iter().enumerate() {
         let part = |f: fn(&ShadeParts) -> Rgb| parts.each_ref().map(|q| arr(f(q))[c]);
         let (a, d, s) = (part(|q| q.ambient), part(|q| q.diffuse), part(|q| q.specular));
-        // The weights zipped, not indexed (lengths checked equal): no index left to panic.
-        let ws = w.x.iter().zip(w.y).zip(w.z);
-        for (i, (o, ((&w0, &w1), &w2))) in o.iter_mut().zip(ws).enumerate() {
-            let lerp = |v: [f32; 3]| v[0] * w0 + v[1] * w1 + v[2] * w2;
-            *o = textured(lerp(a), lerp(d), lerp(s), a_d[c], a_s[c], i);
+        for (i, o) in o.iter_mut().enumerate() {
+            *o = textured(lerp(a, i), lerp(d, i), lerp(s, i), a_d[c], a_s[c], i);
         }
     }
 }
@@ -531,12 +524,7 @@ fn phong_chunks<const N: usize>(
             diffuse: chunk.diffuse,
             specular: chunk.specular,
         };
-        let o = SoaRgbMut {
-            r: out.r.get_mut(start..end).unwrap_or_default(),
-            g: out.g.get_mut(start..end).unwrap_or_default(),
-            b: out.b.get_mut(start..end).unwrap_or_default(),
-        };
-        shade(samples, o)?;
+        shade(samples, SoaRgbMut { r: &mut out.r[start..end], g: &mut out.g[start..end], b: &mut out.b[start..end] })?;
         start = end;
     }
     Ok(())
