@@ -15,25 +15,7 @@ use crate::{Lighting, Material};
 
 /// The loop a prepared scene calls: [`simd::run`] for one kernel type, or the match over a
 /// run-time [`Kernel`] once per call.
-///
-/// `extern "C"`, a non-unwinding ABI, so that a call through the pointer is known not to
-/// unwind: the link-time no-panic proof (`no-panic/`) cannot see through an indirect call
-/// of a Rust-ABI pointer. Both functions are proved panic-free there (a panic would abort
-/// at the boundary instead of unwinding; there is none). Only Rust calls them.
-#[allow(improper_ctypes_definitions, reason = "only called from Rust")]
-type Run<K> = extern "C" fn(Loop, &Scene<'_>, &K, Samples<'_>, SoaRgbMut<'_>) -> bool;
-
-/// [`simd::run`] for the kernel type `K`, behind the non-unwinding ABI of [`Run`].
-#[allow(improper_ctypes_definitions, reason = "only called from Rust, through `Run`")]
-extern "C" fn run_typed<K: PowerKernel>(
-    which: Loop,
-    scene: &Scene<'_>,
-    kernel: &K,
-    samples: Samples<'_>,
-    out: SoaRgbMut<'_>,
-) -> bool {
-    simd::run(which, scene, kernel, samples, out)
-}
+type Run<K> = fn(Loop, &Scene<'_>, &K, Samples<'_>, SoaRgbMut<'_>) -> bool;
 
 /// A [`Lighting`], a [`Material`] and a power kernel prepared once for any number of
 /// [`shade`](PreparedScene::shade) calls.
@@ -80,14 +62,7 @@ pub struct PreparedScene<'a, K = Kernel> {
 }
 
 /// [`simd::run`] after matching a run-time kernel once (rather than per block).
-#[allow(improper_ctypes_definitions, reason = "only called from Rust, through `Run`")]
-extern "C" fn run_kernel(
-    which: Loop,
-    scene: &Scene<'_>,
-    kernel: &Kernel,
-    samples: Samples<'_>,
-    out: SoaRgbMut<'_>,
-) -> bool {
+fn run_kernel(which: Loop, scene: &Scene<'_>, kernel: &Kernel, samples: Samples<'_>, out: SoaRgbMut<'_>) -> bool {
     match kernel {
         Kernel::Exact(k) => simd::run(which, scene, k, samples, out),
         Kernel::IntegerWide(k) => simd::run(which, scene, k, samples, out),
@@ -124,7 +99,7 @@ impl<'a, K: PowerKernel> PreparedScene<'a, K> {
     /// # Ok::<(), phong::MaterialError>(())
     /// ```
     pub fn new(lighting: &Lighting<'a>, material: &Material, kernel: K) -> Result<PreparedScene<'a, K>, BatchError> {
-        PreparedScene::build(lighting, material, kernel, run_typed::<K>)
+        PreparedScene::build(lighting, material, kernel, simd::run::<K>)
     }
 
     fn build(
@@ -277,7 +252,7 @@ pub(crate) struct SceneRef<'a, 'k, K> {
 impl<'a, 'k, K: PowerKernel> SceneRef<'a, 'k, K> {
     /// As [`PreparedScene::new`].
     pub(crate) fn new(lighting: &Lighting<'a>, material: &Material, kernel: &'k K) -> Result<Self, BatchError> {
-        SceneRef::build(lighting, material, kernel, run_typed::<K>)
+        SceneRef::build(lighting, material, kernel, simd::run::<K>)
     }
 
     fn build(lighting: &Lighting<'a>, material: &Material, kernel: &'k K, run: Run<K>) -> Result<Self, BatchError> {
