@@ -198,7 +198,8 @@ fn by_shape<I: Isa, const U: usize, K: PowerKernel, const A: bool>(
     out: SoaRgbMut<'_>,
 ) {
     // The kernel's kind is a constant of its type: each kernel type compiles the loop for its
-    // own shape only (the `Kernel` enum, for all of them); a shape that contradicts the kind
+    // own shape only (a kind-`ANY` type, for all of them: the crate's `Kernel` enum never
+    // gets here, `simd::run` passes the kernel it holds); a shape that contradicts the kind
     // (not one of this crate's kernels) takes the scalar path rather than a second loop.
     let opaque = (0, 0.0);
     match K::SHAPE_KIND {
@@ -739,8 +740,8 @@ fn run<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool>(
         && !ctx.light_ambient
         && ctx.lamps.iter().all(|l| !l.point && (l.h.is_some() || !ctx.specular_on));
     match K::SHAPE_KIND {
-        // The `Kernel` enum has five shapes already: one copy each (`shade_kernel` and
-        // `shade_at` pass the concrete kernels, which get both).
+        // A kind-`ANY` kernel type has five shapes already: one copy each (the crate's
+        // `Kernel` enum is not one: `simd::run` passes the concrete kernel, which gets both).
         Shape::KIND_ANY => steps::<I, U, K, P, A, false>(isa, &ctx, scene, kernel, samples, out),
         _ if simple => steps::<I, U, K, P, A, true>(isa, &ctx, scene, kernel, samples, out),
         _ => steps::<I, U, K, P, A, false>(isa, &ctx, scene, kernel, samples, out),
