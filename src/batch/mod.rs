@@ -78,6 +78,12 @@ pub(crate) use prepared::SceneRef;
 #[cfg_attr(docsrs, doc(cfg(feature = "rayon")))]
 pub use par::{PAR_CHUNK, par_shade, par_shade_at};
 
+/// The common length of three slices, or `None` if they differ: the `len` of every SoA type.
+#[inline]
+fn common_len(a: usize, b: usize, c: usize) -> Option<usize> {
+    (b == a && c == a).then_some(a)
+}
+
 /// Three `f32` slices holding the x, y and z components of a list of vectors
 /// (structure of arrays). All three must have the same length.
 ///
@@ -106,8 +112,7 @@ impl Soa3<'_> {
     /// ```
     #[must_use]
     pub fn len(&self) -> Option<usize> {
-        let n = self.x.len();
-        (self.y.len() == n && self.z.len() == n).then_some(n)
+        common_len(self.x.len(), self.y.len(), self.z.len())
     }
 
     /// Whether the slices are all empty.
@@ -152,8 +157,7 @@ impl Soa3Mut<'_> {
     /// ```
     #[must_use]
     pub fn len(&self) -> Option<usize> {
-        let n = self.x.len();
-        (self.y.len() == n && self.z.len() == n).then_some(n)
+        common_len(self.x.len(), self.y.len(), self.z.len())
     }
 
     /// Whether the slices are all empty.
@@ -196,8 +200,7 @@ impl SoaRgbMut<'_> {
     /// ```
     #[must_use]
     pub fn len(&self) -> Option<usize> {
-        let n = self.r.len();
-        (self.g.len() == n && self.b.len() == n).then_some(n)
+        common_len(self.r.len(), self.g.len(), self.b.len())
     }
 
     /// Whether the slices are all empty.
@@ -239,8 +242,7 @@ impl SoaRgb<'_> {
     /// ```
     #[must_use]
     pub fn len(&self) -> Option<usize> {
-        let n = self.r.len();
-        (self.g.len() == n && self.b.len() == n).then_some(n)
+        common_len(self.r.len(), self.g.len(), self.b.len())
     }
 
     /// Whether the slices are all empty.
