@@ -7,9 +7,9 @@
 //! symbol disappear; otherwise the link fails and names the wrapper. Built in release with
 //! fat LTO (see Cargo.toml), so the proof covers phong's code *and* everything it calls:
 //! glam, the std or libm maths, slice iteration over the lights, the CPU dispatch of the
-//! sRGB batch encoders and `PhongShading::interpolate`. The batch shading and span entry
-//! points have wrappers too, guarded only with `--features pending` until their loops are
-//! free of bounds checks (see their section below and `find-panics.py`).
+//! sRGB batch encoders, `PhongShading::interpolate` and the batch shading entry points. The
+//! span entry points have wrappers too, guarded only with `--features pending` until they
+//! are free of bounds checks (see their section below and `find-panics.py`).
 //!
 //! What it proves: for every input (all f32 bit patterns, any slice of lights), these
 //! functions return; no `panic!`, bounds check, `unwrap` or arithmetic overflow check can
@@ -221,15 +221,16 @@ fn brdf_sample(b: &phong::brdf::Brdf, n: Vec3, v: Vec3, u: [f32; 2]) -> Option<p
 
 // --- The batch entry points (SoA slices of any lengths, any bits) ----------------------
 //
-// The sRGB batch encoders and `PhongShading::interpolate` are proved. The batch shading,
-// prepared-scene and span entry points are not yet: their loops keep slice bounds checks
-// the optimiser cannot remove (`python3 find-panics.py` names each line). Removing them
-// with `get` fallbacks was proved but measured 7% slower (see CHANGELOG), so it is not in.
-// Their wrappers are guarded only with `--features pending`, a build `.ci/no-panic-check`
-// expects to fail naming exactly these seven (and the control).
+// The sRGB batch encoders, `PhongShading::interpolate` and the batch shading entry points
+// (every loop: AVX-512, AVX2, portable; the prepared scene) are proved: their slices are
+// cut with `get` to the length the loop checks, so the optimiser removes every bounds check
+// on the x86 loops and keeps only non-panicking branches elsewhere. The span entry points
+// are not yet (`python3 find-panics.py` names the lines): their wrappers are guarded only
+// with `--features pending`, a build `.ci/no-panic-check` expects to fail naming exactly
+// these (and the control).
 
-#[cfg_attr(all(feature = "pending", not(feature = "find-panics")), no_panic)]
-#[cfg_attr(any(not(feature = "pending"), feature = "find-panics"), inline(never))]
+#[cfg_attr(not(feature = "find-panics"), no_panic)]
+#[cfg_attr(feature = "find-panics", inline(never))]
 fn batch_shade(
     s: &Lighting<'_>,
     m: &Material,
@@ -241,8 +242,8 @@ fn batch_shade(
     batch::shade(s, m, k, Samples { positions: p, ..Samples::new(n) }, out)
 }
 
-#[cfg_attr(all(feature = "pending", not(feature = "find-panics")), no_panic)]
-#[cfg_attr(any(not(feature = "pending"), feature = "find-panics"), inline(never))]
+#[cfg_attr(not(feature = "find-panics"), no_panic)]
+#[cfg_attr(feature = "find-panics", inline(never))]
 fn batch_shade_on(
     which: Loop,
     s: &Lighting<'_>,
@@ -254,8 +255,8 @@ fn batch_shade_on(
     batch::shade_on(which, s, m, k, samples, out)
 }
 
-#[cfg_attr(all(feature = "pending", not(feature = "find-panics")), no_panic)]
-#[cfg_attr(any(not(feature = "pending"), feature = "find-panics"), inline(never))]
+#[cfg_attr(not(feature = "find-panics"), no_panic)]
+#[cfg_attr(feature = "find-panics", inline(never))]
 fn batch_shade_at(
     s: &Lighting<'_>,
     m: &Material,
@@ -266,8 +267,8 @@ fn batch_shade_at(
     batch::shade_at(s, m, q, samples, out)
 }
 
-#[cfg_attr(all(feature = "pending", not(feature = "find-panics")), no_panic)]
-#[cfg_attr(any(not(feature = "pending"), feature = "find-panics"), inline(never))]
+#[cfg_attr(not(feature = "find-panics"), no_panic)]
+#[cfg_attr(feature = "find-panics", inline(never))]
 fn batch_shade_kernel(
     s: &Lighting<'_>,
     m: &Material,
@@ -290,8 +291,8 @@ fn span_shade_at(p: &Prepared<'_>, q: Precision, span: Span<'_>, out: SoaRgbMut<
     p.shade_span_at(q, span, out)
 }
 
-#[cfg_attr(all(feature = "pending", not(feature = "find-panics")), no_panic)]
-#[cfg_attr(any(not(feature = "pending"), feature = "find-panics"), inline(never))]
+#[cfg_attr(not(feature = "find-panics"), no_panic)]
+#[cfg_attr(feature = "find-panics", inline(never))]
 fn prepared_scene_shade(p: &PreparedScene<'_>, samples: Samples<'_>, out: SoaRgbMut<'_>) -> Result<(), BatchError> {
     p.shade(samples, out)
 }

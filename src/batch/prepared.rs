@@ -13,10 +13,6 @@ use super::{BatchError, Loop, Samples, SoaRgbMut, check_lengths, simd};
 use crate::power::{Kernel, PowerKernel, Precision};
 use crate::{Lighting, Material};
 
-/// The loop a prepared scene calls: [`simd::run`] for one kernel type, or the match over a
-/// run-time [`Kernel`] once per call.
-type Run<K> = fn(Loop, &Scene<'_>, &K, Samples<'_>, SoaRgbMut<'_>) -> bool;
-
 /// A [`Lighting`], a [`Material`] and a power kernel prepared once for any number of
 /// [`shade`](PreparedScene::shade) calls.
 ///
@@ -58,22 +54,6 @@ type Run<K> = fn(Loop, &Scene<'_>, &K, Samples<'_>, SoaRgbMut<'_>) -> bool;
 pub struct PreparedScene<'a, K = Kernel> {
     scene: Scene<'a>,
     kernel: K,
-    run: Run<K>,
-}
-
-/// [`simd::run`] after matching a run-time kernel once (rather than per block).
-fn run_kernel(which: Loop, scene: &Scene<'_>, kernel: &Kernel, samples: Samples<'_>, out: SoaRgbMut<'_>) -> bool {
-    match kernel {
-        Kernel::Exact(k) => simd::run(which, scene, k, samples, out),
-        Kernel::IntegerWide(k) => simd::run(which, scene, k, samples, out),
-        Kernel::Integer(k) => simd::run(which, scene, k, samples, out),
-        Kernel::PolyWide(k) => simd::run(which, scene, k, samples, out),
-        Kernel::PolyFine(k) => simd::run(which, scene, k, samples, out),
-        Kernel::PolyFast(k) => simd::run(which, scene, k, samples, out),
-        Kernel::Table(k) => simd::run(which, scene, k, samples, out),
-        Kernel::Schlick(k) => simd::run(which, scene, k, samples, out),
-        Kernel::SphericalGaussian(k) => simd::run(which, scene, k, samples, out),
-    }
 }
 
 impl<'a, K: PowerKernel> PreparedScene<'a, K> {
@@ -84,8 +64,8 @@ impl<'a, K: PowerKernel> PreparedScene<'a, K> {
     ///   instead of per call.
     /// - Error: [`BatchError::ExponentMismatch`] if `kernel.exponent() ≠
     ///   material.shininess()`.
-    /// - With a run-time [`Kernel`] value as `K`, prefer [`with_kernel`](PreparedScene::with_kernel):
-    ///   this one would match the kernel per block of samples.
+    /// - A run-time [`Kernel`] value as `K` runs the loop of the kernel it holds, matched
+    ///   once per call (the same as [`with_kernel`](PreparedScene::with_kernel)).
     ///
     /// ```
     /// use phong::batch::{BatchError, PreparedScene};
@@ -99,20 +79,15 @@ impl<'a, K: PowerKernel> PreparedScene<'a, K> {
     /// # Ok::<(), phong::MaterialError>(())
     /// ```
     pub fn new(lighting: &Lighting<'a>, material: &Material, kernel: K) -> Result<PreparedScene<'a, K>, BatchError> {
-        PreparedScene::build(lighting, material, kernel, simd::run::<K>)
+        PreparedScene::build(lighting, material, kernel)
     }
 
-    fn build(
-        lighting: &Lighting<'a>,
-        material: &Material,
-        kernel: K,
-        run: Run<K>,
-    ) -> Result<PreparedScene<'a, K>, BatchError> {
+    fn build(lighting: &Lighting<'a>, material: &Material, kernel: K) -> Result<PreparedScene<'a, K>, BatchError> {
         // Kernels store `clamp(n, 0, f32::MAX)`; a material's shininess is already in range.
         if kernel.exponent() != material.shininess() {
             return Err(BatchError::ExponentMismatch { kernel: kernel.exponent(), shininess: material.shininess() });
         }
-        Ok(PreparedScene { scene: Scene::new(lighting, material), kernel, run })
+        Ok(PreparedScene { scene: Scene::new(lighting, material), kernel })
     }
 
     /// Shades every sample on the prepared scene: the same result as
@@ -152,7 +127,7 @@ impl<'a, K: PowerKernel> PreparedScene<'a, K> {
     /// with [`Loop::Auto`]) if that loop is not available (not part of the stable API).
     #[doc(hidden)]
     pub fn shade_on(&self, which: Loop, samples: Samples<'_>, out: SoaRgbMut<'_>) -> Result<bool, BatchError> {
-        shade_scene(which, &self.scene, &self.kernel, self.run, samples, out)
+        shade_scene(which, &self.scene, &self.kernel, samples, out)
     }
 
     /// Whether [`shade`](PreparedScene::shade) needs positions: a point (or spot) light,
@@ -227,7 +202,6 @@ fn shade_scene<K: PowerKernel>(
     which: Loop,
     scene: &Scene<'_>,
     kernel: &K,
-    run: Run<K>,
     samples: Samples<'_>,
     out: SoaRgbMut<'_>,
 ) -> Result<bool, BatchError> {
@@ -238,7 +212,9 @@ fn shade_scene<K: PowerKernel>(
     }
     // Positions no light and no viewer reads are not loaded (the reference ignores them too).
     let samples = if needs { samples } else { Samples { positions: None, ..samples } };
-    Ok(run(which, scene, kernel, samples, out))
+    // A direct call, not through a function pointer: a run-time `Kernel` reaches its
+    // concrete kernel's loop in `simd::run`, and the no-panic proof sees through it.
+    Ok(simd::run(which, scene, kernel, samples, out))
 }
 
 /// A [`PreparedScene`] borrowing its kernel, for the spans' chunk loop: one preparation
@@ -246,25 +222,24 @@ fn shade_scene<K: PowerKernel>(
 pub(crate) struct SceneRef<'a, 'k, K> {
     scene: Scene<'a>,
     kernel: &'k K,
-    run: Run<K>,
 }
 
 impl<'a, 'k, K: PowerKernel> SceneRef<'a, 'k, K> {
     /// As [`PreparedScene::new`].
     pub(crate) fn new(lighting: &Lighting<'a>, material: &Material, kernel: &'k K) -> Result<Self, BatchError> {
-        SceneRef::build(lighting, material, kernel, simd::run::<K>)
+        SceneRef::build(lighting, material, kernel)
     }
 
-    fn build(lighting: &Lighting<'a>, material: &Material, kernel: &'k K, run: Run<K>) -> Result<Self, BatchError> {
+    fn build(lighting: &Lighting<'a>, material: &Material, kernel: &'k K) -> Result<Self, BatchError> {
         if kernel.exponent() != material.shininess() {
             return Err(BatchError::ExponentMismatch { kernel: kernel.exponent(), shininess: material.shininess() });
         }
-        Ok(SceneRef { scene: Scene::new(lighting, material), kernel, run })
+        Ok(SceneRef { scene: Scene::new(lighting, material), kernel })
     }
 
     /// As [`PreparedScene::shade`].
     pub(crate) fn shade(&self, samples: Samples<'_>, out: SoaRgbMut<'_>) -> Result<(), BatchError> {
-        shade_scene(Loop::Auto, &self.scene, self.kernel, self.run, samples, out).map(|_| ())
+        shade_scene(Loop::Auto, &self.scene, self.kernel, samples, out).map(|_| ())
     }
 }
 
@@ -275,7 +250,7 @@ impl<'a, 'k> SceneRef<'a, 'k, Kernel> {
         material: &Material,
         kernel: &'k Kernel,
     ) -> Result<Self, BatchError> {
-        SceneRef::build(lighting, material, kernel, run_kernel)
+        SceneRef::build(lighting, material, kernel)
     }
 }
 
@@ -303,7 +278,7 @@ impl<'a> PreparedScene<'a, Kernel> {
         material: &Material,
         kernel: Kernel,
     ) -> Result<PreparedScene<'a, Kernel>, BatchError> {
-        PreparedScene::build(lighting, material, kernel, run_kernel)
+        PreparedScene::build(lighting, material, kernel)
     }
 
     /// Prepares `lighting` and `material` with the kernel chosen by the output precision:
@@ -331,6 +306,6 @@ impl<'a> PreparedScene<'a, Kernel> {
     pub fn at(lighting: &Lighting<'a>, material: &Material, precision: Precision) -> PreparedScene<'a, Kernel> {
         // `Precision::kernel` builds the kernel for the exponent it is given.
         let kernel = precision.kernel(material.shininess());
-        PreparedScene { scene: Scene::new(lighting, material), kernel, run: run_kernel }
+        PreparedScene { scene: Scene::new(lighting, material), kernel }
     }
 }

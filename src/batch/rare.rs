@@ -27,13 +27,13 @@ pub(super) fn unit(n: Vec3) -> Vec3 {
 #[inline(never)]
 pub(super) fn sample<K: PowerKernel>(scene: &Scene<'_>, kernel: &K, samples: &Samples<'_>, i: usize) -> Rgb {
     let n = samples.normals;
-    let normal = unit(Vec3::new(n.x[i], n.y[i], n.z[i]));
-    let p = samples.positions.map_or(Vec3::ZERO, |p| Vec3::new(p.x[i], p.y[i], p.z[i]));
+    let normal = unit(Vec3::new(get(n.x, i), get(n.y, i), get(n.z, i)));
+    let p = samples.positions.map_or(Vec3::ZERO, |p| Vec3::new(get(p.x, i), get(p.y, i), get(p.z, i)));
     let parts = scene.lighting.shade_parts_with(kernel, &scene.material, p, normal);
     if samples.diffuse.is_none() && samples.specular.is_none() {
         return parts.total();
     }
-    let at = |c: Option<super::SoaRgb<'_>>| c.map_or(Rgb::WHITE, |c| Rgb::new(c.r[i], c.g[i], c.b[i]));
+    let at = |c: Option<super::SoaRgb<'_>>| c.map_or(Rgb::WHITE, |c| Rgb::new(get(c.r, i), get(c.g, i), get(c.b, i)));
     parts.ambient + parts.diffuse.mul_limit(at(samples.diffuse)) + parts.specular.mul_limit(at(samples.specular))
 }
 
@@ -51,11 +51,32 @@ pub(super) fn redo<K: PowerKernel>(
     fine: &[u32],
     w: usize,
 ) {
-    for j in 0..len {
-        if fine[j / w] & (1 << (j % w)) == 0 {
-            let c = sample(scene, kernel, samples, at + j);
-            (out.r[at + j], out.g[at + j], out.b[at + j]) = (c.r, c.g, c.b);
+    // Register `k`'s bit `b` is sample `at + k·w + b`; written without `/` and `%` by `w`
+    // and with `get`, so that no panic path is compiled (no-panic/).
+    let mut j = 0;
+    for &f in fine {
+        for b in 0..w {
+            if j >= len {
+                return;
+            }
+            if (f >> b) & 1 == 0 {
+                put(out, at + j, sample(scene, kernel, samples, at + j));
+            }
+            j += 1;
         }
+    }
+}
+
+/// Sample `i` of a slice: always in range here (the lengths are checked first); NaN
+/// otherwise, never a panic (no-panic/).
+fn get(s: &[f32], i: usize) -> f32 {
+    s.get(i).copied().unwrap_or(f32::NAN)
+}
+
+/// Writes `c` to output sample `i` (in range; nothing otherwise, never a panic).
+fn put(out: &mut SoaRgbMut<'_>, i: usize, c: Rgb) {
+    if let (Some(r), Some(g), Some(b)) = (out.r.get_mut(i), out.g.get_mut(i), out.b.get_mut(i)) {
+        (*r, *g, *b) = (c.r, c.g, c.b);
     }
 }
 
@@ -65,7 +86,6 @@ pub(super) fn redo<K: PowerKernel>(
 #[inline(never)]
 pub(super) fn all<K: PowerKernel>(scene: &Scene<'_>, kernel: &K, samples: &Samples<'_>, out: &mut SoaRgbMut<'_>) {
     for i in 0..out.r.len() {
-        let c = sample(scene, kernel, samples, i);
-        (out.r[i], out.g[i], out.b[i]) = (c.r, c.g, c.b);
+        put(out, i, sample(scene, kernel, samples, i));
     }
 }

@@ -498,7 +498,8 @@ fn block<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool, con
         let lp = if idx < ctx.lamps.len() {
             ctx.lamps[idx]
         } else {
-            extra[0] = lamp(&prepare(&ctx.more[idx - ctx.lamps.len()], scene.viewer, &scene.material), scene.viewer);
+            let Some(light) = ctx.more.get(idx - ctx.lamps.len()) else { continue };
+            extra[0] = lamp(&prepare(light, scene.viewer, &scene.material), scene.viewer);
             match extra[0] {
                 Some(l) => l,
                 None => continue,
@@ -630,11 +631,11 @@ fn block<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool, con
                 // A colour not given is 1: `fma(s, 1, x) = s + x`, the same bits.
                 let i = albedo.1 + u * I::W;
                 let d = match albedo.0[0] {
-                    Some(a) => isa.fmadd(diff[c][u], isa.load(&channel(a, c)[i..]), amb[c][u]),
+                    Some(a) => isa.fmadd(diff[c][u], isa.load(from(channel(a, c), i)), amb[c][u]),
                     None => isa.add(diff[c][u], amb[c][u]),
                 };
                 let s = match albedo.0[1] {
-                    Some(a) => isa.fmadd(spec[c][u], isa.load(&channel(a, c)[i..]), d),
+                    Some(a) => isa.fmadd(spec[c][u], isa.load(from(channel(a, c), i)), d),
                     None => isa.add(spec[c][u], d),
                 };
                 o[c][u] = if !S && ctx.light_ambient { isa.add(s, lamb[c][u]) } else { s };
@@ -669,7 +670,31 @@ fn rgb(c: crate::Rgb) -> [f32; 3] {
 /// The sub-slices `at..at + len` of the inputs and outputs.
 fn part<'a>(s: Samples<'a>, out: &'a mut SoaRgbMut<'_>, at: usize, len: usize) -> (Samples<'a>, SoaRgbMut<'a>) {
     let r = at..at + len;
-    (s.slice(r.clone()), SoaRgbMut { r: &mut out.r[r.clone()], g: &mut out.g[r.clone()], b: &mut out.b[r] })
+    let (o, g, b) = (within_mut(out.r, r.clone()), within_mut(out.g, r.clone()), within_mut(out.b, r.clone()));
+    (s.slice(r), SoaRgbMut { r: o, g, b })
+}
+
+/// `x[r]`, in range wherever it is called (the callers' lengths are checked first); empty
+/// otherwise, never a panic (`no-panic/` proves the entry points).
+fn within(x: &[f32], r: core::ops::Range<usize>) -> &[f32] {
+    x.get(r).unwrap_or_default()
+}
+
+/// `&x[i..]`, in range wherever it is called; empty otherwise, never a panic.
+#[inline(always)]
+fn from(x: &[f32], i: usize) -> &[f32] {
+    x.get(i..).unwrap_or_default()
+}
+
+/// [`from`] for an output slice.
+#[inline(always)]
+fn from_mut(x: &mut [f32], i: usize) -> &mut [f32] {
+    x.get_mut(i..).unwrap_or_default()
+}
+
+/// [`within`] for an output slice.
+fn within_mut(x: &mut [f32], r: core::ops::Range<usize>) -> &mut [f32] {
+    x.get_mut(r).unwrap_or_default()
 }
 
 /// Prepares the lights once, then runs the loop over the whole iterations and the padded tail.
@@ -698,10 +723,15 @@ fn run<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool>(
                 // A directional light's ambient part is the same for every sample.
                 ambient += l.w.ambient;
             }
-            lamps[count] = l;
-            count += 1;
+            // Always a free slot (`prepared` holds at most `PREPARED`); `get_mut`, not an
+            // index, so that no panic path is compiled (no-panic/).
+            if let Some(slot) = lamps.get_mut(count) {
+                *slot = l;
+                count += 1;
+            }
         }
     }
+    let count = count.min(PREPARED);
     // A directional light's ambient part is in `ambient`; only point lights' per sample.
     let light_ambient =
         scene.light_ambient && scene.lights.iter().any(|l| matches!(l.source(), crate::Source::Point { .. }));
@@ -793,11 +823,13 @@ fn padded<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool, co
     }
     let step = I::W * U;
     let r = at..at + len;
+    // Copies by zipping (in range, `len < W·U ≤ MAX_STEP`; never a panic: no-panic/).
+    let copy = |to: &mut [f32], from: &[f32]| to.iter_mut().zip(from).for_each(|(t, &f)| *t = f);
     let fill = |s: Soa3<'_>, pad: [f32; 3]| {
         let mut a = [[pad[0]; MAX_STEP], [pad[1]; MAX_STEP], [pad[2]; MAX_STEP]];
-        a[0][..len].copy_from_slice(&s.x[r.clone()]);
-        a[1][..len].copy_from_slice(&s.y[r.clone()]);
-        a[2][..len].copy_from_slice(&s.z[r.clone()]);
+        copy(&mut a[0], within(s.x, r.clone()));
+        copy(&mut a[1], within(s.y, r.clone()));
+        copy(&mut a[2], within(s.z, r.clone()));
         a
     };
     let n = fill(samples.normals, [0.0, 0.0, 1.0]);
@@ -814,9 +846,9 @@ fn padded<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool, co
     let o = SoaRgbMut { r: &mut rr[..step], g: &mut g[..step], b: &mut b[..step] };
     let fine =
         isa.vectorize(Steps::<I, U, K, P, A, S> { isa, ctx, scene, kernel, samples: padded, out: o, tail: true });
-    out.r[r.clone()].copy_from_slice(&rr[..len]);
-    out.g[r.clone()].copy_from_slice(&g[..len]);
-    out.b[r].copy_from_slice(&b[..len]);
+    copy(within_mut(out.r, r.clone()), &rr);
+    copy(within_mut(out.g, r.clone()), &g);
+    copy(within_mut(out.b, r.clone()), &b);
     if let Some(fine) = fine {
         let (s, mut o) = part(samples, out, at, len);
         rare::redo(scene, kernel, &s, &mut o, 0, len, &fine, I::W);
@@ -828,11 +860,11 @@ fn as_soa3(c: SoaRgb<'_>) -> Soa3<'_> {
 }
 
 fn soa(a: &[[f32; MAX_STEP]; 3], len: usize) -> Soa3<'_> {
-    Soa3 { x: &a[0][..len], y: &a[1][..len], z: &a[2][..len] }
+    Soa3 { x: within(&a[0], 0..len), y: within(&a[1], 0..len), z: within(&a[2], 0..len) }
 }
 
 fn col(a: &[[f32; MAX_STEP]; 3], len: usize) -> SoaRgb<'_> {
-    SoaRgb { r: &a[0][..len], g: &a[1][..len], b: &a[2][..len] }
+    SoaRgb { r: within(&a[0], 0..len), g: within(&a[1], 0..len), b: within(&a[2], 0..len) }
 }
 
 /// One call of [`whole_steps`], run by the token's `vectorize` with the features enabled
@@ -879,30 +911,34 @@ fn whole_steps<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: boo
     let all = if I::W == 32 { u32::MAX } else { (1 << I::W) - 1 };
     // All slices cut to one length, so the compiler can drop the bounds checks.
     let len = out.r.len();
-    let samples = samples.slice(0..len);
+    // Out of range never happens (lengths are checked first); returning then, rather than
+    // falling back to empty slices, keeps every length exactly `len` for the optimiser.
+    let samples = samples.try_slice(0..len)?;
     let (normals, positions) = (samples.normals, samples.positions);
-    let mut out = SoaRgbMut { r: &mut out.r[..len], g: &mut out.g[..len], b: &mut out.b[..len] };
+    let SoaRgbMut { r, g, b } = out;
+    let (Some(r), Some(g), Some(b)) = (r.get_mut(..len), g.get_mut(..len), b.get_mut(..len)) else { return None };
+    let mut out = SoaRgbMut { r, g, b };
     let mut at = 0;
     while at + step <= len {
         let mut r = Regs::<I, U> { n: [[zero; U]; 3], p: [[zero; U]; 3] };
         for u in 0..U {
             let i = at + u * I::W;
-            r.n[0][u] = isa.load(&normals.x[i..]);
-            r.n[1][u] = isa.load(&normals.y[i..]);
-            r.n[2][u] = isa.load(&normals.z[i..]);
+            r.n[0][u] = isa.load(from(normals.x, i));
+            r.n[1][u] = isa.load(from(normals.y, i));
+            r.n[2][u] = isa.load(from(normals.z, i));
             if let Some(p) = positions {
-                r.p[0][u] = isa.load(&p.x[i..]);
-                r.p[1][u] = isa.load(&p.y[i..]);
-                r.p[2][u] = isa.load(&p.z[i..]);
+                r.p[0][u] = isa.load(from(p.x, i));
+                r.p[1][u] = isa.load(from(p.y, i));
+                r.p[2][u] = isa.load(from(p.z, i));
             }
         }
         let (o, fine) =
             block::<I, U, K, P, A, S>(isa, ctx, scene, kernel, &r, ([samples.diffuse, samples.specular], at));
         for u in 0..U {
             let i = at + u * I::W;
-            isa.store(&mut out.r[i..], o[0][u]);
-            isa.store(&mut out.g[i..], o[1][u]);
-            isa.store(&mut out.b[i..], o[2][u]);
+            isa.store(from_mut(out.r, i), o[0][u]);
+            isa.store(from_mut(out.g, i), o[1][u]);
+            isa.store(from_mut(out.b, i), o[2][u]);
         }
         if fine != [all; U] {
             if tail {
