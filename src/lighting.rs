@@ -3,7 +3,7 @@
 use super::direction::unit_or_zero;
 use super::light::Light;
 use super::material::Material;
-use super::real::{Real, Vec3};
+use super::real::{Lanes, Real, Vec3};
 use super::reflection::{blinn_phong_lit, phong_lit};
 use super::rgb::Rgb;
 use super::viewer::Viewer;
@@ -288,8 +288,8 @@ impl<'a> Lighting<'a> {
         // channel sum is not NaN had none, and the plain products are the limit products
         // (`sum_lights`). A NaN from elsewhere (∞ − ∞ across channels, a NaN emission)
         // only takes the cold path, which gives the same bits.
-        let total = sums.plain_parts(self.ambient).total();
-        if (total.r + total.g + total.b).is_nan() { sums.limit_parts(self.ambient).total() } else { total }
+        let total = sums.plain_total(self.ambient);
+        if total.element_sum().is_nan() { sums.limit_parts(self.ambient).total() } else { rgb(total) }
     }
 
     /// [`shade`](Lighting::shade), with the emission+ambient, diffuse and specular sums
@@ -330,7 +330,7 @@ impl<'a> Lighting<'a> {
         // products are taken again with the limit. Bit for bit `mul_limit`, which differs
         // from the plain product only where that product is NaN.
         let plain = sums.plain_parts(self.ambient);
-        let (a, d, s) = (sums.products[0], plain.diffuse, plain.specular);
+        let (a, d, s) = (rgb(sums.products[0]), plain.diffuse, plain.specular);
         if (((a.r + a.g) + (a.b + d.r)) + ((d.g + d.b) + (s.r + s.g)) + s.b).is_nan() {
             sums.limit_parts(self.ambient)
         } else {
@@ -362,13 +362,21 @@ impl<'a> Lighting<'a> {
         let (diffuse, specular) = if self.unit_factors {
             self.sum_unit_factors(material, position, normal, v, specular_on, &lobe)
         } else {
-            self.sum_any_factors(material, position, normal, v, specular_on, &lobe)
+            let (d, s) = self.sum_any_factors(material, position, normal, v, specular_on, &lobe);
+            (lanes(d), lanes(s))
         };
         // The lights' own ambient terms, in a loop of their own so that the common scene
         // (one-colour lights, ambient black) carries no extra sum through the loop above.
-        let light_ambient =
-            if self.light_ambient { self.light_ambient_sum(position.x, position.y, position.z) } else { Rgb::BLACK };
-        let products = [light_ambient * material.ambient, diffuse * material.diffuse, specular * material.specular];
+        let light_ambient = if self.light_ambient {
+            lanes(self.light_ambient_sum(position.x, position.y, position.z))
+        } else {
+            Lanes::ZERO
+        };
+        let products = [
+            light_ambient * lanes(material.ambient),
+            diffuse * lanes(material.diffuse),
+            specular * lanes(material.specular),
+        ];
         Sums { material, light_ambient, diffuse, specular, products }
     }
 
@@ -386,12 +394,12 @@ impl<'a> Lighting<'a> {
         v: Vec3,
         specular_on: bool,
         lobe: &F,
-    ) -> (Rgb, Rgb)
+    ) -> (Lanes, Lanes)
     where
         F: Fn(&Material, Vec3, Vec3, Vec3, Real) -> Real,
     {
-        let mut diffuse = Rgb::BLACK;
-        let mut specular = Rgb::BLACK;
+        let mut diffuse = Lanes::ZERO;
+        let mut specular = Lanes::ZERO;
         for light in self.lights {
             let l = light.direction_at(position);
             let n_dot_l = normal.dot(l);
@@ -400,8 +408,8 @@ impl<'a> Lighting<'a> {
                 continue;
             }
             let lobe = if specular_on { lobe(material, normal, l, v, n_dot_l) } else { 0.0 };
-            diffuse += light.diffuse * n_dot_l.clamp(0.0, 1.0);
-            specular += light.specular * lobe;
+            diffuse += lanes(light.diffuse) * n_dot_l.clamp(0.0, 1.0);
+            specular += lanes(light.specular) * lobe;
         }
         (diffuse, specular)
     }
@@ -467,6 +475,21 @@ impl<'a> Lighting<'a> {
     }
 }
 
+/// A colour as three lanes of a vector: glam's `Vec3A` is one SIMD register (for `f32`
+/// on SSE2 and NEON), so the sums and products below are one instruction each, where
+/// `Rgb`'s three fields compiled to a pair, a single and shuffles between them (perf,
+/// `benches/terms.rs`). Lane-wise IEEE arithmetic: the same bits as `Rgb`'s.
+#[inline(always)]
+fn lanes(c: Rgb) -> Lanes {
+    Lanes::new(c.r, c.g, c.b)
+}
+
+/// The colour in the lanes of [`lanes`].
+#[inline(always)]
+fn rgb(v: Lanes) -> Rgb {
+    Rgb::new(v.x, v.y, v.z)
+}
+
 /// The material's own lobe, `lobe(N, L, V)` ([`Lobe`]), for [`Lighting::sum_lights`].
 #[inline(always)]
 fn own_lobe(m: &Material, n: Vec3, l: Vec3, v: Vec3, n_dot_l: Real) -> Real {
@@ -481,11 +504,11 @@ fn own_lobe(m: &Material, n: Vec3, l: Vec3, v: Vec3, n_dot_l: Real) -> Real {
 #[derive(Clone, Copy)]
 struct Sums<'m> {
     material: &'m Material,
-    light_ambient: Rgb,
-    diffuse: Rgb,
-    specular: Rgb,
+    light_ambient: Lanes,
+    diffuse: Lanes,
+    specular: Lanes,
     /// The three sums times `ka`, `kd`, `ks`, plain (`∞·0` is NaN here).
-    products: [Rgb; 3],
+    products: [Lanes; 3],
 }
 
 impl Sums<'_> {
@@ -494,7 +517,19 @@ impl Sums<'_> {
     fn plain_parts(&self, ambient: Rgb) -> ShadeParts {
         let m = self.material;
         let [a, d, s] = self.products;
-        ShadeParts { ambient: m.emission + (ambient * m.ambient + a), diffuse: d, specular: s }
+        ShadeParts {
+            ambient: rgb(lanes(m.emission) + (lanes(ambient) * lanes(m.ambient) + a)),
+            diffuse: rgb(d),
+            specular: rgb(s),
+        }
+    }
+
+    /// `plain_parts(ambient).total()`, the same operations in the same order.
+    #[inline(always)]
+    fn plain_total(&self, ambient: Rgb) -> Lanes {
+        let m = self.material;
+        let [a, d, s] = self.products;
+        lanes(m.emission) + (lanes(ambient) * lanes(m.ambient) + a) + d + s
     }
 
     /// The parts with `∞·0 → 0` in the products ([`Rgb::mul_limit`]): the rare case.
@@ -502,7 +537,7 @@ impl Sums<'_> {
     fn limit_parts(&self, ambient: Rgb) -> ShadeParts {
         let m = self.material;
         let (l, d, s) = (self.light_ambient, self.diffuse, self.specular);
-        let (a, d, s) = limit_products(m, l.r, l.g, l.b, d.r, d.g, d.b, s.r, s.g, s.b);
+        let (a, d, s) = limit_products(m, l.x, l.y, l.z, d.x, d.y, d.z, s.x, s.y, s.z);
         ShadeParts { ambient: m.emission + (ambient * m.ambient + a), diffuse: d, specular: s }
     }
 }
