@@ -45,18 +45,20 @@ fn buckets() -> (Vec<u32>, u32) {
     (entries, closest)
 }
 
-/// `m^(5/12)` on [1, 2] by degree-6 Chebyshev interpolation, as coefficients of `1, m, …, m⁶`
-/// (monomials in `m` itself, so the vector code needs no `m − 1`: measured within 4.5e-7
-/// relative in f32 Horner, `tests/srgb_exhaustive.rs` bounds the whole estimate).
-fn polynomial() -> Vec<f64> {
-    const N: usize = 7;
-    let nodes: Vec<f64> =
-        (0..N).map(|i| 1.5 + 0.5 * ((2 * i + 1) as f64 * std::f64::consts::PI / (2 * N) as f64).cos()).collect();
+/// `m^(5/12)` on [lo, hi] by degree-`n` Chebyshev interpolation (nodes
+/// `(lo + hi)/2 + (hi − lo)/2 · cos((2i + 1)π/(2n + 2))`), as coefficients of `1, m, …, mⁿ`
+/// (monomials in `m` itself, so the vector code needs no `m − lo`; `tests/srgb_exhaustive.rs`
+/// bounds the whole estimate).
+fn polynomial(lo: f64, hi: f64, n: usize) -> Vec<f64> {
+    let n = n + 1;
+    let nodes: Vec<f64> = (0..n)
+        .map(|i| (lo + hi) / 2.0 + (hi - lo) / 2.0 * ((2 * i + 1) as f64 * std::f64::consts::PI / (2 * n) as f64).cos())
+        .collect();
     // Solve the Vandermonde system by Gauss–Jordan elimination with partial pivoting.
     let mut a: Vec<Vec<f64>> =
-        nodes.iter().map(|&m| (0..N).map(|j| m.powi(j as i32)).chain([m.powf(5.0 / 12.0)]).collect()).collect();
-    for c in 0..N {
-        let p = (c..N).max_by(|&x, &y| a[x][c].abs().total_cmp(&a[y][c].abs())).unwrap_or(c);
+        nodes.iter().map(|&m| (0..n).map(|j| m.powi(j as i32)).chain([m.powf(5.0 / 12.0)]).collect()).collect();
+    for c in 0..n {
+        let p = (c..n).max_by(|&x, &y| a[x][c].abs().total_cmp(&a[y][c].abs())).unwrap_or(c);
         a.swap(c, p);
         let pivot = a[c].clone();
         for (r, row) in a.iter_mut().enumerate() {
@@ -68,7 +70,21 @@ fn polynomial() -> Vec<f64> {
             }
         }
     }
-    (0..N).map(|i| a[i][N] / a[i][i]).collect()
+    (0..n).map(|i| a[i][n] / a[i][i]).collect()
+}
+
+/// `255 · 1.055 · 2^(5e/12) · k` for the octaves `e = −9 ..= −1`, as f32 bit patterns.
+fn scale(k: f64) -> Vec<String> {
+    (-9..=-1)
+        .map(|e| {
+            let s = 255.0 * 1.055 * 2f64.powf(5.0 * f64::from(e) / 12.0) * k;
+            format!("f32::from_bits(0x{:08x})", (s as f32).to_bits())
+        })
+        .collect()
+}
+
+fn f32_hex(c: f64) -> String {
+    format!("f32::from_bits(0x{:08x})", (c as f32).to_bits())
 }
 
 fn hex_rows(values: &[String], per_row: usize) {
@@ -92,35 +108,48 @@ fn main() {
     hex_rows(&buckets.iter().map(|e| format!("0x{e:08x}")).collect::<Vec<_>>(), 8);
     println!("];");
     println!();
-    println!("/// `255 · 1.055 · 2^(5e/12)` for the octaves `e = −9 ..= −1` of the vector estimate");
-    println!("/// (`super::x86`): the code value is `SCALE[e + 9] · m^(5/12) − 255 · 0.055` for");
+    let vector_only = "#[cfg_attr(not(all(target_arch = \"x86_64\", feature = \"simd\")), allow(dead_code, reason = \"x86-64 vector path only\"))]";
+    println!("/// `255 · 1.055 · 2^(5e/12)` for the octaves `e = −9 ..= −1` of the AVX-512 estimate");
+    println!("/// (`super::x86`): the code value is `SCALE16[e + 9] · m^(5/12) − 255 · 0.055` for");
     println!("/// `x = 2^e · m`, `m` in [1, 2).");
-    println!(
-        "#[cfg_attr(not(all(target_arch = \"x86_64\", feature = \"simd\")), allow(dead_code, reason = \"x86-64 vector path only\"))]"
-    );
+    println!("{vector_only}");
     println!("#[rustfmt::skip]");
-    println!("pub(super) static SCALE: [f32; 9] = [");
-    let scale: Vec<String> = (-9..=-1)
-        .map(|e| {
-            format!(
-                "f32::from_bits(0x{:08x})",
-                ((255.0 * 1.055 * 2f64.powf(5.0 * f64::from(e) / 12.0)) as f32).to_bits()
-            )
-        })
-        .collect();
-    hex_rows(&scale, 3);
+    println!("pub(super) static SCALE16: [f32; 9] = [");
+    hex_rows(&scale(1.0), 3);
     println!("];");
     println!();
-    println!("/// `m^(5/12) ≈ Σ POLY[j]·mʲ` on [1, 2]: degree-6 Chebyshev interpolation (nodes");
-    println!("/// `1.5 + ½·cos((2i + 1)π/14)`).");
-    println!(
-        "#[cfg_attr(not(all(target_arch = \"x86_64\", feature = \"simd\")), allow(dead_code, reason = \"x86-64 vector path only\"))]"
-    );
+    println!("/// `m^(5/12) ≈ c₀ + c₁·m + c₂·m²` on the 16 segments `[1 + k/16, 1 + (k + 1)/16]` of [1, 2]");
+    println!("/// (the top four mantissa bits), `SEG16[j][k]` = `cⱼ` of segment `k`: degree-2 Chebyshev");
+    println!("/// interpolation on each, for the AVX-512 estimate (three 16-entry `vpermps` lookups).");
+    println!("{vector_only}");
     println!("#[rustfmt::skip]");
-    println!("pub(super) static POLY: [f32; 7] = [");
-    let poly: Vec<String> =
-        polynomial().iter().map(|&c| format!("f32::from_bits(0x{:08x})", (c as f32).to_bits())).collect();
-    hex_rows(&poly, 4);
+    println!("pub(super) static SEG16: [[f32; 16]; 3] = [");
+    let seg: Vec<Vec<f64>> =
+        (0..16).map(|k| polynomial(1.0 + f64::from(k) / 16.0, 1.0 + f64::from(k + 1) / 16.0, 2)).collect();
+    for j in 0..3 {
+        println!("    [");
+        hex_rows(&seg.iter().map(|c| f32_hex(c[j])).collect::<Vec<_>>(), 4);
+        println!("    ],");
+    }
+    println!("];");
+    println!();
+    let poly = polynomial(1.0, 2.0, 6);
+    let lead = poly[6];
+    println!("/// `255 · 1.055 · 2^(5e/12) · c₆` for the octaves `e = −9 ..= −1` of the AVX2 estimate");
+    println!("/// (`super::x86`), `c₆` the m⁶ coefficient of the degree-6 Chebyshev interpolation of");
+    println!("/// `m^(5/12)` on [1, 2]: the code value is `SCALE8[e + 9] · (m⁶ + Σ POLY8[j]·mʲ) − 255 · 0.055`.");
+    println!("{vector_only}");
+    println!("#[rustfmt::skip]");
+    println!("pub(super) static SCALE8: [f32; 9] = [");
+    hex_rows(&scale(lead), 3);
+    println!("];");
+    println!();
+    println!("/// That interpolation's coefficients of `1, m, …, m⁵` over its m⁶ coefficient (see `SCALE8`):");
+    println!("/// Horner's first step is then an addition.");
+    println!("{vector_only}");
+    println!("#[rustfmt::skip]");
+    println!("pub(super) static POLY8: [f32; 6] = [");
+    hex_rows(&poly[..6].iter().map(|&c| f32_hex(c / lead)).collect::<Vec<_>>(), 3);
     println!("];");
     println!();
     println!("/// `DECODED[k]` is code `k` decoded: the f64 curve at `k / 255`, rounded once to f32.");

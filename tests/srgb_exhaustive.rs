@@ -114,19 +114,19 @@ fn encoders_match_the_reference_near_every_code_boundary() {
     }
 }
 
-/// How far the batch loops' estimate of `255·encode(x)` is from the f64 code value, in codes
-/// (0 where there is no vector loop to measure).
-fn estimate_error(x: f32) -> f64 {
+/// How far the AVX-512 and the AVX2 loops' estimates of `255·encode(x)` are from the f64 code
+/// value, in codes (0 where there is no vector loop to measure).
+fn estimate_error(x: f32) -> [f64; 2] {
     #[cfg(all(target_arch = "x86_64", feature = "simd", feature = "std"))]
     {
         let xd = f64::from(x);
         let exact = 255.0 * if xd <= 0.003_130_8 { 12.92 * xd } else { 1.055 * xd.powf(1.0 / 2.4) - 0.055 };
-        (f64::from(srgb::vector_estimate(x)) - exact).abs()
+        srgb::vector_estimate(x).map(|e| (e - exact).abs())
     }
     #[cfg(not(all(target_arch = "x86_64", feature = "simd", feature = "std")))]
     {
         let _ = x;
-        0.0
+        [0.0; 2]
     }
 }
 
@@ -146,7 +146,7 @@ fn encoders_match_the_reference_for_every_f32_in_0_1() {
             .map(|t| {
                 s.spawn(move || {
                     let (mut enc, mut dec) = ((0u32, 0.0f32), (0u32, 0.0f32));
-                    let mut est = (0.0f64, 0.0f32);
+                    let mut est = [(0.0f64, 0.0f32); 2];
                     let mut start = t * CHUNK;
                     while start < end {
                         let xs: Vec<f32> = (start..(start + CHUNK).min(end)).map(f32::from_bits).collect();
@@ -160,9 +160,10 @@ fn encoders_match_the_reference_for_every_f32_in_0_1() {
                             if d > dec.0 {
                                 dec = (d, x);
                             }
-                            let e = estimate_error(x);
-                            if e > est.0 {
-                                est = (e, x);
+                            for (worst, e) in est.iter_mut().zip(estimate_error(x)) {
+                                if e > worst.0 {
+                                    *worst = (e, x);
+                                }
                             }
                         }
                         start += threads * CHUNK;
@@ -171,18 +172,21 @@ fn encoders_match_the_reference_for_every_f32_in_0_1() {
                 })
             })
             .collect();
-        handles.into_iter().map(|h| h.join().unwrap()).fold(((0, 0.0), (0, 0.0), (0.0, 0.0)), |a, b| {
+        handles.into_iter().map(|h| h.join().unwrap()).fold(((0, 0.0), (0, 0.0), [(0.0, 0.0); 2]), |a, b| {
             (
                 if b.0.0 > a.0.0 { b.0 } else { a.0 },
                 if b.1.0 > a.1.0 { b.1 } else { a.1 },
-                if b.2.0 > a.2.0 { b.2 } else { a.2 },
+                [0, 1].map(|i| if b.2[i].0 > a.2[i].0 { b.2[i] } else { a.2[i] }),
             )
         })
     });
-    println!("vector estimate: worst {:.3e} codes at x = {:e}", worst.2.0, worst.2.1);
-    // The sure test of src/srgb/x86.rs needs the estimate within 2⁻¹² − 2⁻¹⁷ codes.
-    let need = 2f64.powi(-12) - 2f64.powi(-17);
-    assert!(worst.2.0 < need, "vector estimate off by {:e} codes at {:e} (needs < {need:e})", worst.2.0, worst.2.1);
+    // The sure test of src/srgb/x86.rs needs each estimate within 2⁻¹² codes, less the last
+    // two roundings (to f32 and to an integer, less than 2⁻¹⁶ codes together).
+    let need = 2f64.powi(-12) - 2f64.powi(-16);
+    for (name, (e, x)) in ["AVX-512", "AVX2"].into_iter().zip(worst.2) {
+        println!("{name} vector estimate: worst {e:.3e} codes at x = {x:e}");
+        assert!(e < need, "{name} vector estimate off by {e:e} codes at {x:e} (needs < {need:e})");
+    }
     println!(
         "encode: worst {} ulps at x = {:e}; decode: worst {} ulps at c = {:e}",
         worst.0.0, worst.0.1, worst.1.0, worst.1.1

@@ -24,8 +24,9 @@
 //!     boundary; the entry plus the low 16 bits carries into the next code exactly at it.
 //!     Integer operations and one load, no estimate and so no error.
 //!   - Slices (`src/srgb/x86.rs`, AVX-512 or AVX2 + FMA): an estimate of the code value in
-//!     registers (a 16-entry table of the octave's scale, a degree-6 polynomial in the
-//!     mantissa; measured within 1.25e-4 codes over every f32, worst at x ≈ 0.972), exact wherever `a + ½` is at
+//!     registers (a 16-entry table of the octave's scale; on AVX-512 a quadratic in the
+//!     mantissa per sixteenth of the octave from three more 16-entry tables, on AVX2 a
+//!     degree-6 polynomial; measured within 1.11e-4 codes over every f32), exact wherever `a + ½` is at
 //!     least 2⁻¹² from an integer; the one value in about two thousand that is not goes
 //!     through the single-value encoder. Elsewhere the slices run one value at a time.
 //! - [`decode_u8`], [`Srgb8::to_linear`]: a 256-entry table of the reference values (1 KB):

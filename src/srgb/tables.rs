@@ -218,24 +218,61 @@ pub(super) static BUCKETS: [u32; 1664] = [
     0x00fbebaf, 0x00fc0000, 0x00fcac23, 0x00fd0000, 0x00fd698f, 0x00fe0000, 0x00fe23f2, 0x00ff0000,
 ];
 
-/// `255 · 1.055 · 2^(5e/12)` for the octaves `e = −9 ..= −1` of the vector estimate
-/// (`super::x86`): the code value is `SCALE[e + 9] · m^(5/12) − 255 · 0.055` for
+/// `255 · 1.055 · 2^(5e/12)` for the octaves `e = −9 ..= −1` of the AVX-512 estimate
+/// (`super::x86`): the code value is `SCALE16[e + 9] · m^(5/12) − 255 · 0.055` for
 /// `x = 2^e · m`, `m` in [1, 2).
 #[cfg_attr(not(all(target_arch = "x86_64", feature = "simd")), allow(dead_code, reason = "x86-64 vector path only"))]
 #[rustfmt::skip]
-pub(super) static SCALE: [f32; 9] = [
+pub(super) static SCALE16: [f32; 9] = [
     f32::from_bits(0x419ff696), f32::from_bits(0x41d58679), f32::from_bits(0x420e82d3),
     f32::from_bits(0x423e3aba), f32::from_bits(0x427ded00), f32::from_bits(0x42a979a2),
     f32::from_bits(0x42e238df), f32::from_bits(0x4316fc35), f32::from_bits(0x43498a81),
 ];
 
-/// `m^(5/12) ≈ Σ POLY[j]·mʲ` on [1, 2]: degree-6 Chebyshev interpolation (nodes
-/// `1.5 + ½·cos((2i + 1)π/14)`).
+/// `m^(5/12) ≈ c₀ + c₁·m + c₂·m²` on the 16 segments `[1 + k/16, 1 + (k + 1)/16]` of [1, 2]
+/// (the top four mantissa bits), `SEG16[j][k]` = `cⱼ` of segment `k`: degree-2 Chebyshev
+/// interpolation on each, for the AVX-512 estimate (three 16-entry `vpermps` lookups).
 #[cfg_attr(not(all(target_arch = "x86_64", feature = "simd")), allow(dead_code, reason = "x86-64 vector path only"))]
 #[rustfmt::skip]
-pub(super) static POLY: [f32; 7] = [
-    f32::from_bits(0x3eb42853), f32::from_bits(0x3f875c2c), f32::from_bits(0xbf2d18c6), f32::from_bits(0x3ec2716b),
-    f32::from_bits(0xbe0f1aa9), f32::from_bits(0x3cf1545c), f32::from_bits(0xbb30644f),
+pub(super) static SEG16: [[f32; 16]; 3] = [
+    [
+    f32::from_bits(0x3eef7534), f32::from_bits(0x3ef567ca), f32::from_bits(0x3efb2856), f32::from_bits(0x3f005d8a),
+    f32::from_bits(0x3f0311d7), f32::from_bits(0x3f05b2af), f32::from_bits(0x3f08417d), f32::from_bits(0x3f0abf83),
+    f32::from_bits(0x3f0d2ddf), f32::from_bits(0x3f0f8d91), f32::from_bits(0x3f11df80), f32::from_bits(0x3f14247e),
+    f32::from_bits(0x3f165d46), f32::from_bits(0x3f188a86), f32::from_bits(0x3f1aacdb), f32::from_bits(0x3f1cc4d3),
+    ],
+    [
+    f32::from_bits(0x3f25e8ea), f32::from_bits(0x3f204f20), f32::from_bits(0x3f1b3192), f32::from_bits(0x3f167f98),
+    f32::from_bits(0x3f122b7c), f32::from_bits(0x3f0e29d6), f32::from_bits(0x3f0a7117), f32::from_bits(0x3f06f926),
+    f32::from_bits(0x3f03bb1e), f32::from_bits(0x3f00b113), f32::from_bits(0x3efbabd2), f32::from_bits(0x3ef64a5e),
+    f32::from_bits(0x3ef13609), f32::from_bits(0x3eec6804), f32::from_bits(0x3ee7da51), f32::from_bits(0x3ee3879e),
+    ],
+    [
+    f32::from_bits(0xbded1be2), f32::from_bits(0xbdd802d2), f32::from_bits(0xbdc5d01d), f32::from_bits(0xbdb5fd63),
+    f32::from_bits(0xbda821e1), f32::from_bits(0xbd9beadc), f32::from_bits(0xbd91163b), f32::from_bits(0xbd876e9f),
+    f32::from_bits(0xbd7d910e), f32::from_bits(0xbd6e005d), f32::from_bits(0xbd5fefda), f32::from_bits(0xbd532dfe),
+    f32::from_bits(0xbd479124), f32::from_bits(0xbd3cf60e), f32::from_bits(0xbd333ebd), f32::from_bits(0xbd2a5187),
+    ],
+];
+
+/// `255 · 1.055 · 2^(5e/12) · c₆` for the octaves `e = −9 ..= −1` of the AVX2 estimate
+/// (`super::x86`), `c₆` the m⁶ coefficient of the degree-6 Chebyshev interpolation of
+/// `m^(5/12)` on [1, 2]: the code value is `SCALE8[e + 9] · (m⁶ + Σ POLY8[j]·mʲ) − 255 · 0.055`.
+#[cfg_attr(not(all(target_arch = "x86_64", feature = "simd")), allow(dead_code, reason = "x86-64 vector path only"))]
+#[rustfmt::skip]
+pub(super) static SCALE8: [f32; 9] = [
+    f32::from_bits(0xbd5c7069), f32::from_bits(0xbd93201e), f32::from_bits(0xbdc46390),
+    f32::from_bits(0xbe0312ea), f32::from_bits(0xbe2ef66f), f32::from_bits(0xbe698c0f),
+    f32::from_bits(0xbe9bdfbe), f32::from_bits(0xbed0111a), f32::from_bits(0xbf0ade31),
+];
+
+/// That interpolation's coefficients of `1, m, …, m⁵` over its m⁶ coefficient (see `SCALE8`):
+/// Horner's first step is then an addition.
+#[cfg_attr(not(all(target_arch = "x86_64", feature = "simd")), allow(dead_code, reason = "x86-64 vector path only"))]
+#[rustfmt::skip]
+pub(super) static POLY8: [f32; 6] = [
+    f32::from_bits(0xc302bb8b), f32::from_bits(0xc3c47331), f32::from_bits(0x437b37c4),
+    f32::from_bits(0xc30d1957), f32::from_bits(0x424fb069), f32::from_bits(0xc12f1f5d),
 ];
 
 /// `DECODED[k]` is code `k` decoded: the f64 curve at `k / 255`, rounded once to f32.
