@@ -25,14 +25,17 @@ fn bench(c: &mut Criterion) {
     g.sample_size(10).warm_up_time(Duration::from_secs(1)).measurement_time(Duration::from_secs(4));
     g.bench_function("raster (visibility buffer)", |b| b.iter(|| frame::raster(black_box(&scene), w, h)));
     g.bench_function("(a) naive per-pixel shade + encode", |b| {
-        b.iter(|| frame::naive(&scene, black_box(&vis), &mut Stages::default()))
+        let mut f = frame::NaiveFrame::default();
+        b.iter(|| frame::naive(&scene, black_box(&vis), &mut Stages::default(), &mut f))
     });
     g.bench_function("(b) crate: choose + spans + encode, 1 thread", |b| {
-        b.iter(|| frame::crate_path(&scene, black_box(&vis), &mut Stages::default(), frame::CHOOSE_FROM))
+        let mut f = frame::CrateFrame::new(&scene);
+        b.iter(|| frame::crate_path(&scene, black_box(&vis), &mut Stages::default(), frame::CHOOSE_FROM, &mut f))
     });
     #[cfg(feature = "rayon")]
     g.bench_function("(b) crate: choose + spans + encode, rayon", |b| {
-        b.iter(|| frame::crate_path_par(&scene, black_box(&vis), &mut Stages::default(), frame::CHOOSE_FROM))
+        let mut f = frame::CrateFrame::new(&scene);
+        b.iter(|| frame::crate_path_par(&scene, black_box(&vis), &mut Stages::default(), frame::CHOOSE_FROM, &mut f))
     });
     g.finish();
 }

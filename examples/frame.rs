@@ -74,7 +74,9 @@ fn medians(rounds: &[Stages]) -> [f64; 6] {
 
 fn main() -> Result<(), Box<dyn Error>> {
     let a = args()?;
+    let t = std::time::Instant::now();
     let scene = frame::scene();
+    let built = t.elapsed();
     println!(
         "scene: {} triangles, {} materials, {} lights, {}×{} pixels, {} rounds",
         scene.mesh.triangles.len(),
@@ -84,39 +86,48 @@ fn main() -> Result<(), Box<dyn Error>> {
         a.height,
         a.rounds
     );
+    println!(
+        "scene built in {:.0} ms, including path (b)'s `PhongTriangle` table (once, as a renderer uploads its mesh)",
+        built.as_secs_f64() * 1e3
+    );
     if cfg!(debug_assertions) {
         println!("(debug build: the timings below mean nothing; use --release to measure)");
     }
     let mut naive_rounds = Vec::new();
     let mut crate_rounds = Vec::new();
+    // Each path keeps its frame buffers from round to round, as a renderer does.
+    let mut naive = frame::NaiveFrame::default();
+    let mut ours = frame::CrateFrame::new(&scene);
     #[cfg(feature = "rayon")]
     let mut par_rounds = Vec::new();
-    let (mut reference, mut ours, mut schemes, mut asked) = (Vec::new(), Vec::new(), [0; 3], 0);
     #[cfg(feature = "rayon")]
-    let mut ours_par = Vec::new();
-    let mut covered = 0;
+    let mut ours_par = frame::CrateFrame::new(&scene);
+    let (mut covered, mut runs) = (0, 0);
     for _ in 0..a.rounds.max(1) {
         let t = std::time::Instant::now();
         let vis = frame::raster(&scene, a.width, a.height);
         let raster = t.elapsed();
         covered = vis.triangle.iter().filter(|&&t| t != common::visibility::EMPTY).count();
+        runs = frame::runs(&vis);
         let mut s = Stages { raster, ..Stages::default() };
-        reference = frame::naive(&scene, &vis, &mut s);
+        frame::naive(&scene, &vis, &mut s, &mut naive);
         naive_rounds.push(s);
         let mut s = Stages { raster, ..Stages::default() };
-        (ours, schemes, asked) = frame::crate_path(&scene, &vis, &mut s, frame::CHOOSE_FROM);
+        frame::crate_path(&scene, &vis, &mut s, frame::CHOOSE_FROM, &mut ours);
         crate_rounds.push(s);
         #[cfg(feature = "rayon")]
         {
             let mut s = Stages { raster, ..Stages::default() };
-            (ours_par, ..) = frame::crate_path_par(&scene, &vis, &mut s, frame::CHOOSE_FROM);
+            frame::crate_path_par(&scene, &vis, &mut s, frame::CHOOSE_FROM, &mut ours_par);
             par_rounds.push(s);
         }
     }
+    let (schemes, asked) = ours.schemes();
+    let (reference, ours) = (&naive.out, &ours.out);
     let pixels = (a.width * a.height) as usize;
     let visible: usize = schemes.iter().sum();
     println!(
-        "covered pixels: {covered} ({:.1} %); visible triangles: {visible} (flat {}, Gouraud {}, Phong {}); \
+        "covered pixels: {covered} ({:.1} %) in {runs} runs of one triangle; visible triangles: {visible} (flat {}, Gouraud {}, Phong {}); \
          Scheme::cheapest asked for the {asked} covering ≥ {} pixels",
         100.0 * covered as f64 / pixels as f64,
         schemes[0],
@@ -155,18 +166,18 @@ fn main() -> Result<(), Box<dyn Error>> {
         let pr = medians(&par_rounds);
         row(&format!("(b) crate, rayon ({} threads)", rayon::current_num_threads()), pr);
         println!("speed-up of (b, rayon) over (a): {:.1}× after raster", na[5] / pr[5]);
-        let (max, share) = frame::compare(&reference, &ours_par);
+        let (max, share) = frame::compare(reference, &ours_par.out);
         println!("(b, rayon) against (a): max {max} code(s), {share:.3} % of pixels differ");
-        if ours_par != ours {
+        if ours_par.out != *ours {
             return Err("the rayon path's bytes differ from the single-threaded path's".into());
         }
     }
-    let (max, share) = frame::compare(&reference, &ours);
+    let (max, share) = frame::compare(reference, ours);
     println!(
         "error of (b) against exact per-pixel Phong shading (a): max {max} code(s), {share:.3} % of pixels differ"
     );
     if let Some(path) = &a.out {
-        common::canvas::write_png(path, a.width, a.height, &ours)?;
+        common::canvas::write_png(path, a.width, a.height, ours)?;
         println!("wrote {}", path.display());
     }
     if a.check {
@@ -179,8 +190,10 @@ fn main() -> Result<(), Box<dyn Error>> {
         // The chooser asked about every visible triangle: every scheme must be chosen
         // somewhere, and stay within one code too.
         let vis = frame::raster(&scene, a.width, a.height);
-        let (all, schemes, _) = frame::crate_path(&scene, &vis, &mut Stages::default(), 0);
-        let (max, share) = frame::compare(&reference, &all);
+        let mut all = frame::CrateFrame::new(&scene);
+        frame::crate_path(&scene, &vis, &mut Stages::default(), 0, &mut all);
+        let (schemes, _) = all.schemes();
+        let (max, share) = frame::compare(reference, &all.out);
         println!(
             "Scheme::cheapest for every visible triangle (flat {}, Gouraud {}, Phong {}): max {max} code(s), \
              {share:.3} % of pixels differ",

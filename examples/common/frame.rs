@@ -26,7 +26,7 @@ use super::visibility::{self, EMPTY, Visibility};
 use glam::Vec3;
 use phong::batch::{PreparedScene, Samples, Soa3, Soa3Mut, SoaRgb, SoaRgbMut};
 use phong::power::Precision;
-use phong::shading::{PhongShading, Prepared, Scheme, Span, Triangle};
+use phong::shading::{PhongTriangle, Prepared, Scheme, Span, Triangle};
 use phong::srgb::{self, Srgb8};
 use phong::{Light, Lighting, Lobe, Material, Rgb, Viewer};
 use std::time::{Duration, Instant};
@@ -40,7 +40,9 @@ pub const AMBIENT: Rgb = Rgb::splat(0.08);
 /// `y = 0` by `(u, v) = (x, z)/2`, nearest texel, repeating.
 pub struct Texture {
     size: usize,
-    texels: [Vec<f32>; 3],
+    /// Row-major `[r, g, b, 0]` per texel: one 16-byte load per lookup, within one cache
+    /// line.
+    texels: Vec<[f32; 4]>,
 }
 
 impl Texture {
@@ -48,7 +50,7 @@ impl Texture {
     /// variation.
     pub fn tiles() -> Texture {
         let size = 512;
-        let mut texels = [vec![0.0; size * size], vec![0.0; size * size], vec![0.0; size * size]];
+        let mut texels = vec![[0.0; 4]; size * size];
         for y in 0..size {
             for x in 0..size {
                 let (tx, ty) = (x / 128, y / 128);
@@ -60,8 +62,7 @@ impl Texture {
                 } else {
                     Rgb::new(0.45, 0.5, 0.6) * (0.9 + 0.1 * ((tx * 7 + ty) % 4) as f32 / 3.0)
                 };
-                let i = y * size + x;
-                (texels[0][i], texels[1][i], texels[2][i]) = (c.r, c.g, c.b);
+                texels[y * size + x] = [c.r, c.g, c.b, 0.0];
             }
         }
         Texture { size, texels }
@@ -76,15 +77,16 @@ impl Texture {
     pub fn index(&self, p: Vec3) -> usize {
         let n = self.size as f32;
         let (u, v) = (p.x * 0.5, p.z * 0.5);
-        let mask = self.size - 1;
-        let x = ((u - floor(u)) * n) as usize & mask;
-        let y = ((v - floor(v)) * n) as usize & mask;
-        y * self.size + x
+        // In 32 bits, so that a loop of lookups' index computation vectorises.
+        let mask = self.size as u32 - 1;
+        let x = ((u - floor(u)) * n) as i32 as u32 & mask;
+        let y = ((v - floor(v)) * n) as i32 as u32 & mask;
+        (y * self.size as u32 + x) as usize
     }
 
     pub fn sample(&self, p: Vec3) -> Rgb {
-        let i = self.index(p);
-        Rgb::new(self.texels[0][i], self.texels[1][i], self.texels[2][i])
+        let [r, g, b, _] = self.texels[self.index(p)];
+        Rgb::new(r, g, b)
     }
 }
 
@@ -105,6 +107,10 @@ pub struct Scene {
     pub texture: Texture,
     pub lights: Vec<Light>,
     pub eye: Vec3,
+    /// Every triangle prepared for Phong shading ([`PhongTriangle::new`]), once when the
+    /// scene is built, as a renderer prepares (uploads) its mesh: path (b) reads its
+    /// normals and positions from here.
+    pub table: Vec<PhongTriangle>,
 }
 
 impl Scene {
@@ -193,7 +199,14 @@ pub fn scene() -> Scene {
             .unwrap(),
     ];
     let textured = (0..materials.len()).map(|k| k == 0).collect();
-    Scene { mesh, material_of, materials, textured, texture: Texture::tiles(), lights, eye: Vec3::new(0.0, 6.5, 10.5) }
+    let table = (0..mesh.triangles.len())
+        .map(|t| {
+            let (p, n) = mesh.corners(t);
+            PhongTriangle::new(&Triangle::new(p, n))
+        })
+        .collect();
+    let eye = Vec3::new(0.0, 6.5, 10.5);
+    Scene { mesh, material_of, materials, textured, texture: Texture::tiles(), lights, eye, table }
 }
 
 /// Per stage wall time of one frame (zero where the path has no such stage).
@@ -227,15 +240,26 @@ fn encode_planes(planes: [&[f32]; 3], out: &mut [u8]) {
     srgb::encode_rgb8(planes[0], planes[1], planes[2], out).unwrap();
 }
 
-/// Path (a): per pixel, exact Phong shading with `Lighting::shade`, then `Srgb8::from_linear`.
-pub fn naive(scene: &Scene, vis: &Visibility, stages: &mut Stages) -> Vec<u8> {
+/// Path (a)'s frame buffers, kept from frame to frame (a renderer reuses its framebuffer;
+/// path (b) keeps its buffers too, so neither pays the page faults of fresh ones).
+#[derive(Default)]
+pub struct NaiveFrame {
+    linear: Vec<Rgb>,
+    /// The last frame's bytes, `[r, g, b, ...]`.
+    pub out: Vec<u8>,
+}
+
+/// Path (a): per pixel, exact Phong shading with `Lighting::shade`, then `Srgb8::from_linear`,
+/// into `frame.out`.
+pub fn naive(scene: &Scene, vis: &Visibility, stages: &mut Stages, frame: &mut NaiveFrame) {
     let lighting = scene.lighting();
     let n = vis.triangle.len();
     let t0 = Instant::now();
-    let mut linear = vec![BACKGROUND; n];
-    for (i, c) in linear.iter_mut().enumerate() {
+    frame.linear.resize(n, BACKGROUND);
+    for (i, c) in frame.linear.iter_mut().enumerate() {
         let t = vis.triangle[i];
         if t == EMPTY {
+            *c = BACKGROUND;
             continue;
         }
         let (p, nn) = scene.mesh.corners(t as usize);
@@ -252,14 +276,13 @@ pub fn naive(scene: &Scene, vis: &Visibility, stages: &mut Stages) -> Vec<u8> {
         };
     }
     let t1 = Instant::now();
-    let mut out = vec![0; n * 3];
-    for (px, &c) in out.chunks_exact_mut(3).zip(&linear) {
+    frame.out.resize(n * 3, 0);
+    for (px, &c) in frame.out.chunks_exact_mut(3).zip(&frame.linear) {
         px.copy_from_slice(&<[u8; 3]>::from(Srgb8::from_linear(c)));
     }
     let t2 = Instant::now();
     stages.shade = t1 - t0;
     stages.encode = t2 - t1;
-    out
 }
 
 /// The linear tolerance `Scheme::cheapest` gets for a material: 0.75 of one 8-bit sRGB
@@ -281,17 +304,29 @@ pub fn tolerance(m: &Material) -> f32 {
 /// six-light scene), so a cheaper scheme could not pay for the choice.
 pub const CHOOSE_FROM: u32 = 64;
 
-/// Samples gathered per material before one batch call: 1024 samples of normals,
-/// positions and albedo are 36 KiB, so the six materials' buffers (216 KiB) stay in L2
-/// beside the prepared triangles; on a prepared scene a call's set-up is small beside
-/// 1024 samples.
+/// Samples gathered per material before one batch call: 1024 samples of weights,
+/// normals, positions and albedo are 52 KiB, so the six materials' buffers stay in L2;
+/// on a prepared scene a call's set-up is small beside 1024 samples.
 pub const GATHER: usize = 1024;
 
-/// Path (b)'s per-frame state: which triangles are visible and how each is shaded.
+/// The slack past [`GATHER`] in a gather buffer: a run of up to this many samples is
+/// copied as one block of this many (a few vector moves, no loop), the part past the
+/// run's end overwritten by the next run (see [`Gather::push`]).
+const BLOCK: usize = 32;
+
+/// A run of consecutive pixels of one triangle (or of none: [`EMPTY`]).
+#[derive(Clone, Copy, Debug)]
+pub struct Run {
+    pub start: u32,
+    pub len: u32,
+    pub triangle: u32,
+}
+
+/// Which triangles are visible and how each is shaded (rebuilt every frame, in buffers
+/// kept from frame to frame).
 pub struct Choice<'a> {
-    /// Per triangle: its index in `prepared`, [`LAZY`] if it is Phong-shaded without
-    /// asking (prepared where the shade stage first meets it, while its data is in cache),
-    /// or [`HIDDEN`] if it covers no pixel.
+    /// Per triangle: its index in `prepared`, [`PHONG`] if it is Phong-shaded without
+    /// asking, or [`HIDDEN`] if it covers no pixel.
     pub slot: Vec<u32>,
     /// The triangles [`Scheme::cheapest`] was asked about, prepared.
     pub prepared: Vec<Prepared<'a>>,
@@ -300,22 +335,73 @@ pub struct Choice<'a> {
     /// How many of them [`Scheme::cheapest`] was asked about (the rest cover fewer
     /// pixels than the threshold, [`CHOOSE_FROM`] by default).
     pub asked: usize,
+    /// The triangles asked about (scratch).
+    asking: Vec<usize>,
 }
 
 /// [`Choice::slot`] of a triangle covering no pixel.
 pub const HIDDEN: u32 = u32::MAX;
 /// [`Choice::slot`] of a triangle Phong-shaded without asking the chooser.
-pub const LAZY: u32 = u32::MAX - 1;
+pub const PHONG: u32 = u32::MAX - 1;
 
-/// The pixels each triangle covers (one pass over the visibility buffer).
-pub fn count(scene: &Scene, vis: &Visibility) -> Vec<u32> {
-    let mut count = vec![0u32; scene.mesh.triangles.len()];
-    for &t in &vis.triangle {
-        if let Some(c) = count.get_mut(t as usize) {
-            *c += 1;
+/// Cuts the visibility buffer into runs of one triangle (also where a band of `band`
+/// pixels starts, so that each band's runs are its own) and counts the pixels each
+/// triangle covers. The runs' boundaries are found 64 pixels at a time as bits (a vector
+/// compare): a scan for the end of each run would mispredict a branch per run.
+pub fn scan(vis: &Visibility, band: usize, runs: &mut Vec<Run>, count: &mut [u32]) {
+    runs.clear();
+    count.fill(0);
+    let tris = &vis.triangle;
+    let len = tris.len();
+    let band = band.max(1);
+    let mut push = |start: usize, end: usize| {
+        let triangle = tris[start];
+        runs.push(Run { start: start as u32, len: (end - start) as u32, triangle });
+        if let Some(c) = count.get_mut(triangle as usize) {
+            *c += (end - start) as u32;
         }
+    };
+    let mut start = 0;
+    let mut base = 0;
+    while base < len {
+        let mut mask = 0u64;
+        if let Some(before) = base.checked_sub(1).and_then(|b| tris[b..].first_chunk::<64>())
+            && let Some(here) = tris[base..].first_chunk::<64>()
+        {
+            for j in 0..64 {
+                mask |= u64::from(before[j] != here[j]) << j;
+            }
+        } else {
+            for (j, i) in (base..len.min(base + 64)).enumerate() {
+                mask |= u64::from(i > 0 && tris[i - 1] != tris[i]) << j;
+            }
+        }
+        // Band starts (rare: a short loop).
+        let mut b = base.div_ceil(band) * band;
+        while b < base + 64 && b < len {
+            if b > 0 {
+                mask |= 1 << (b - base);
+            }
+            b += band;
+        }
+        while mask != 0 {
+            let end = base + mask.trailing_zeros() as usize;
+            mask &= mask - 1;
+            push(start, end);
+            start = end;
+        }
+        base += 64;
     }
-    count
+    if start < len {
+        push(start, len);
+    }
+}
+
+/// How many runs of consecutive pixels of one triangle the visibility buffer holds
+/// (empty pixels not counted).
+pub fn runs(vis: &Visibility) -> usize {
+    let t = &vis.triangle;
+    (0..t.len()).filter(|&i| t[i] != EMPTY && (i == 0 || t[i - 1] != t[i])).count()
 }
 
 /// [`Scheme::cheapest`] for triangle `t`, prepared.
@@ -328,178 +414,273 @@ fn choose_one<'a>(scene: &Scene, lighting: &Lighting<'a>, tolerances: &[f32], t:
 
 /// Asks the chooser about every triangle covering at least `from` pixels (`prepare` maps
 /// them to their prepared schemes, serially or in parallel); the other visible triangles
-/// are [`LAZY`].
-fn choose<'a>(count: &[u32], from: u32, prepare: impl FnOnce(&[usize]) -> Vec<Prepared<'a>>) -> Choice<'a> {
-    let mut slot = vec![HIDDEN; count.len()];
-    let mut asked = Vec::new();
+/// are [`PHONG`].
+fn choose<'a>(
+    count: &[u32],
+    from: u32,
+    choice: &mut Choice<'a>,
+    prepare: impl FnOnce(&[usize], &mut Vec<Prepared<'a>>),
+) {
+    choice.slot.clear();
+    choice.asking.clear();
     let mut lazy = 0;
     for (t, &c) in count.iter().enumerate() {
-        if c >= from.max(1) {
-            slot[t] = asked.len() as u32;
-            asked.push(t);
+        choice.slot.push(if c >= from.max(1) {
+            choice.asking.push(t);
+            choice.asking.len() as u32 - 1
         } else if c > 0 {
-            slot[t] = LAZY;
             lazy += 1;
-        }
+            PHONG
+        } else {
+            HIDDEN
+        });
     }
-    let prepared = prepare(&asked);
-    let mut schemes = [0, 0, lazy];
-    for p in &prepared {
-        schemes[p.scheme() as usize] += 1;
+    choice.prepared.clear();
+    prepare(&choice.asking, &mut choice.prepared);
+    choice.schemes = [0, 0, lazy];
+    for p in &choice.prepared {
+        choice.schemes[p.scheme() as usize] += 1;
     }
-    Choice { slot, prepared, schemes, asked: asked.len() }
+    choice.asked = choice.asking.len();
 }
 
-/// One material's gathered samples: interpolated normals and positions, albedo, and where
-/// the shaded samples go (runs of consecutive pixels).
+/// One material's gathered samples: per sample its triangle and weights (copied from the
+/// visibility buffer), then the normals, positions and albedo interpolated from them, and
+/// the runs of pixels the shaded samples go to.
 struct Gather {
+    ids: Vec<u32>,
+    bary: [Vec<f32>; 3],
     normals: [Vec<f32>; 3],
     positions: [Vec<f32>; 3],
     albedo: [Vec<f32>; 3],
+    /// The texel index of each sample of a textured material.
+    texels: Vec<u32>,
     len: usize,
-    /// The pixel of each gathered sample (relative to the band's first pixel).
+    /// The pixel (relative to the band's first) each sample goes to.
     pixels: Vec<u32>,
 }
 
 impl Gather {
     fn new() -> Gather {
-        let v = || [vec![0.0; GATHER], vec![0.0; GATHER], vec![0.0; GATHER]];
-        Gather { normals: v(), positions: v(), albedo: v(), len: 0, pixels: Vec::with_capacity(GATHER) }
+        let v = || [vec![0.0; GATHER + BLOCK], vec![0.0; GATHER + BLOCK], vec![0.0; GATHER + BLOCK]];
+        Gather {
+            ids: vec![0; GATHER + BLOCK],
+            bary: v(),
+            normals: v(),
+            positions: v(),
+            albedo: v(),
+            texels: vec![0; GATHER],
+            len: 0,
+            pixels: vec![0; GATHER + BLOCK],
+        }
     }
 
-    /// Shades the gathered samples in one batch call and copies them to their pixels
-    /// (`planes` start at pixel `base`).
-    fn flush(
-        &mut self,
-        scene: &PreparedScene<'_>,
-        textured: bool,
-        tmp: &mut [Vec<f32>; 3],
-        planes: &mut [&mut [f32]; 3],
-    ) {
+    /// Appends pixels `s..s + n` (all of triangle `t`; `n ≤ GATHER − len`): their
+    /// triangle, weights and pixel index. A run of up to [`BLOCK`] pixels is copied as one
+    /// block of [`BLOCK`] (where the visibility buffer has that many left): the part past
+    /// the run lands in the slack or is overwritten by the next run.
+    fn push(&mut self, vis: &Visibility, t: u32, s: usize, n: usize, base: usize) {
+        let o = self.len;
+        let m = if n <= BLOCK && s + BLOCK <= vis.triangle.len() { BLOCK } else { n };
+        self.ids[o..o + m].fill(t);
+        for (dst, src) in self.bary.iter_mut().zip(&vis.bary) {
+            dst[o..o + m].copy_from_slice(&src[s..s + m]);
+        }
+        let first = (s - base) as u32;
+        for (p, i) in self.pixels[o..o + m].iter_mut().zip(first..) {
+            *p = i;
+        }
+        self.len += n;
+    }
+
+    /// Interpolates the gathered samples ([`PhongTriangle::interpolate_many`]), looks up
+    /// their texels if the material is textured, shades them in one batch call, encodes
+    /// them ([`srgb::encode_rgb8`]) and copies each run's bytes to its pixels.
+    fn flush(&mut self, scene: &Scene, k: usize, prepared: &PreparedScene<'_>, out: &mut Out<'_>) {
         let n = self.len;
-        let (v, q) = (&self.normals, &self.positions);
-        let normals = Soa3 { x: &v[0][..n], y: &v[1][..n], z: &v[2][..n] };
-        let mut samples = Samples::new(normals).with_positions(Soa3 { x: &q[0][..n], y: &q[1][..n], z: &q[2][..n] });
+        let textured = scene.textured[k];
+        {
+            let [nx, ny, nz] = &mut self.normals;
+            let [px, py, pz] = &mut self.positions;
+            let positions = (textured || prepared.needs_positions()).then(|| Soa3Mut {
+                x: &mut px[..n],
+                y: &mut py[..n],
+                z: &mut pz[..n],
+            });
+            let normals = Soa3Mut { x: &mut nx[..n], y: &mut ny[..n], z: &mut nz[..n] };
+            PhongTriangle::interpolate_many(&scene.table, &self.ids[..n], soa(&self.bary, n), normals, positions)
+                .unwrap();
+        }
+        let mut samples = Samples::new(soa(&self.normals, n));
+        if prepared.needs_positions() {
+            samples = samples.with_positions(soa(&self.positions, n));
+        }
         if textured {
-            let a = &self.albedo;
-            samples = samples.with_diffuse(SoaRgb { r: &a[0][..n], g: &a[1][..n], b: &a[2][..n] });
-        }
-        let [r, g, b] = tmp;
-        scene.shade(samples, SoaRgbMut { r: &mut r[..n], g: &mut g[..n], b: &mut b[..n] }).unwrap();
-        // Per sample, not per run: runs are a few pixels, too short for `memcpy`.
-        for (plane, from) in planes.iter_mut().zip(tmp.iter()) {
-            for (&p, &v) in self.pixels.iter().zip(&from[..n]) {
-                plane[p as usize] = v;
+            // The texel indices first (a loop the compiler vectorises), then the lookups.
+            let [px, py, pz] = &self.positions;
+            let texels = &mut self.texels[..n];
+            for (((i, &x), &y), &z) in texels.iter_mut().zip(&px[..n]).zip(&py[..n]).zip(&pz[..n]) {
+                *i = scene.texture.index(Vec3::new(x, y, z)) as u32;
             }
+            let [ar, ag, ab] = &mut self.albedo;
+            let albedo = ar[..n].iter_mut().zip(&mut ag[..n]).zip(&mut ab[..n]);
+            for (((r, g), b), &i) in albedo.zip(&*texels) {
+                let [tr, tg, tb, _] = scene.texture.texels[i as usize];
+                (*r, *g, *b) = (tr, tg, tb);
+            }
+            samples = samples.with_diffuse(SoaRgb { r: &ar[..n], g: &ag[..n], b: &ab[..n] });
         }
-        self.pixels.clear();
+        let [r, g, b] = &mut out.rgb;
+        prepared.shade(samples, SoaRgbMut { r: &mut r[..n], g: &mut g[..n], b: &mut b[..n] }).unwrap();
+        let t = Instant::now();
+        srgb::encode_rgb8(&r[..n], &g[..n], &b[..n], &mut out.bytes[..n * 3]).unwrap();
+        out.encode += t.elapsed();
+        // Pixel by pixel: runs average 6 pixels, too short for `memcpy`.
+        for (&p, px) in self.pixels[..n].iter().zip(out.bytes[..n * 3].chunks_exact(3)) {
+            let p = p as usize * 3;
+            out.pixels[p..p + 3].copy_from_slice(px);
+        }
         self.len = 0;
     }
 }
 
-/// Shades the pixels `base..base + planes[0].len()` into `planes` (pre-filled with the
-/// background): the visibility buffer is cut into runs of consecutive pixels of one
-/// triangle; a Phong-shaded run is interpolated into its material's gather buffer
-/// ([`PhongShading::interpolate`]), and each full buffer is shaded by one
-/// [`PreparedScene::shade`] call; flat and Gouraud runs are shaded as spans directly.
+/// The first `n` samples of three planes.
+fn soa(v: &[Vec<f32>; 3], n: usize) -> Soa3<'_> {
+    Soa3 { x: &v[0][..n], y: &v[1][..n], z: &v[2][..n] }
+}
+
+/// Where a band's shaded samples go: the batch's linear output and its bytes (one
+/// gather's worth), the band's pixels, and the time spent encoding.
+struct Out<'a> {
+    rgb: [Vec<f32>; 3],
+    bytes: Vec<u8>,
+    pixels: &'a mut [u8],
+    encode: Duration,
+}
+
+/// One band's (one thread's) shading state, kept from frame to frame.
+pub struct Band {
+    gathers: Vec<Gather>,
+    rgb: [Vec<f32>; 3],
+    bytes: Vec<u8>,
+    /// Texels of a flat- or Gouraud-shaded run.
+    albedo: [Vec<f32>; 3],
+}
+
+impl Band {
+    fn new(materials: usize) -> Band {
+        Band {
+            gathers: (0..materials).map(|_| Gather::new()).collect(),
+            rgb: [vec![0.0; GATHER], vec![0.0; GATHER], vec![0.0; GATHER]],
+            bytes: vec![0; GATHER * 3],
+            albedo: Default::default(),
+        }
+    }
+}
+
+/// Shades the pixels `base..base + pixels.len() / 3` into `pixels` (RGB8): the visibility
+/// buffer is cut into runs of consecutive pixels of one triangle; an empty run gets the
+/// background's bytes, a Phong-shaded run is gathered into its material's buffer (each
+/// full buffer interpolated, shaded, encoded and copied out by [`Gather::flush`]), a flat
+/// or Gouraud run is shaded as a span and encoded directly. Returns the time spent
+/// encoding.
+#[allow(clippy::too_many_arguments, reason = "the frame's read-only state and one band's buffers, passed through")]
 fn shade_pixels(
     scene: &Scene,
     vis: &Visibility,
     choice: &Choice<'_>,
     scenes: &[PreparedScene<'_>],
+    runs: &[Run],
     base: usize,
-    mut planes: [&mut [f32]; 3],
-) {
-    let end = base + planes[0].len();
-    let mut gathers: Vec<Gather> = scenes.iter().map(|_| Gather::new()).collect();
-    let mut tmp = [vec![0.0; GATHER], vec![0.0; GATHER], vec![0.0; GATHER]];
-    let mut albedo: [Vec<f32>; 3] = Default::default();
-    // The lazily prepared Phong triangles of this range, and where each is.
-    let lighting = scene.lighting();
-    let mut cache = vec![HIDDEN; scene.mesh.triangles.len()];
-    let mut phongs = Vec::new();
-    let tris = &vis.triangle[..end];
-    let mut i = base;
-    while i < end {
-        let t = tris[i];
-        let mut e = i + 1;
-        while e < end && e - i < GATHER && tris[e] == t {
-            e += 1;
-        }
-        let (s, n) = (i, e - i);
-        i = e;
+    pixels: &mut [u8],
+    band: &mut Band,
+) -> Duration {
+    let background = <[u8; 3]>::from(Srgb8::from_linear(BACKGROUND));
+    let mut out = Out {
+        rgb: std::mem::take(&mut band.rgb),
+        bytes: std::mem::take(&mut band.bytes),
+        pixels,
+        encode: Duration::ZERO,
+    };
+    for run in runs {
+        let (t, s, n) = (run.triangle, run.start as usize, run.len as usize);
+        let e = s + n;
         if t == EMPTY {
+            for px in out.pixels[(s - base) * 3..(e - base) * 3].chunks_exact_mut(3) {
+                px.copy_from_slice(&background);
+            }
             continue;
         }
         let k = scene.material_of[t as usize] as usize;
-        let textured = scene.textured[k];
-        let bary = Soa3 { x: &vis.bary[0][s..e], y: &vis.bary[1][s..e], z: &vis.bary[2][s..e] };
         let slot = choice.slot[t as usize];
-        let prepared = if slot == LAZY {
-            let c = &mut cache[t as usize];
-            if *c == HIDDEN {
-                *c = phongs.len() as u32;
-                phongs.push(Prepared::Phong(PhongShading::new(
-                    &lighting,
-                    &scene.materials[k],
-                    &scene.triangle(t as usize),
-                )));
+        let cheap = choice.prepared.get(slot as usize).filter(|p| !matches!(p, Prepared::Phong(_)));
+        if let Some(cheap) = cheap {
+            // Flat or Gouraud: a span, at most one gather's worth at a time.
+            for a in (s..e).step_by(GATHER) {
+                let z = (a + GATHER).min(e);
+                shade_cheap(scene, vis, cheap, &scenes[k], k, t, a, z, &mut band.albedo, &mut out, base);
             }
-            &phongs[*c as usize]
-        } else {
-            &choice.prepared[slot as usize]
-        };
-        match prepared {
-            Prepared::Phong(p) => {
-                let g = &mut gathers[k];
-                if g.len + n > GATHER {
-                    g.flush(&scenes[k], textured, &mut tmp, &mut planes);
-                }
-                let o = g.len;
-                let [nx, ny, nz] = &mut g.normals;
-                let [px, py, pz] = &mut g.positions;
-                let normals = Soa3Mut { x: &mut nx[o..o + n], y: &mut ny[o..o + n], z: &mut nz[o..o + n] };
-                let positions = Soa3Mut { x: &mut px[o..o + n], y: &mut py[o..o + n], z: &mut pz[o..o + n] };
-                p.interpolate(bary, normals, Some(positions)).unwrap();
-                if textured {
-                    for j in o..o + n {
-                        let texel = scene.texture.index(Vec3::new(px[j], py[j], pz[j]));
-                        for (a, tex) in g.albedo.iter_mut().zip(&scene.texture.texels) {
-                            a[j] = tex[texel];
-                        }
-                    }
-                }
-                g.pixels.extend((s - base) as u32..(e - base) as u32);
-                g.len += n;
+            continue;
+        }
+        let mut a = s;
+        while a < s + n {
+            let g = &mut band.gathers[k];
+            if g.len == GATHER {
+                g.flush(scene, k, &scenes[k], &mut out);
             }
-            cheap => {
-                let mut span = Span::new(bary);
-                if textured {
-                    let tri = scene.triangle(t as usize);
-                    for c in &mut albedo {
-                        c.clear();
-                    }
-                    for j in 0..n {
-                        let texel = scene.texture.index(tri.position_at(Vec3::new(bary.x[j], bary.y[j], bary.z[j])));
-                        for (a, tex) in albedo.iter_mut().zip(&scene.texture.texels) {
-                            a.push(tex[texel]);
-                        }
-                    }
-                    span = span.with_diffuse(SoaRgb { r: &albedo[0], g: &albedo[1], b: &albedo[2] });
-                }
-                let [r, g, b] = &mut planes;
-                let (a, z) = (s - base, e - base);
-                cheap
-                    .shade_span_with(&scenes[k], span, SoaRgbMut { r: &mut r[a..z], g: &mut g[a..z], b: &mut b[a..z] })
-                    .unwrap();
-            }
+            let m = (s + n - a).min(GATHER - g.len);
+            g.push(vis, t, a, m, base);
+            a += m;
         }
     }
-    for (k, g) in gathers.iter_mut().enumerate() {
+    for (k, g) in band.gathers.iter_mut().enumerate() {
         if g.len > 0 {
-            g.flush(&scenes[k], scene.textured[k], &mut tmp, &mut planes);
+            g.flush(scene, k, &scenes[k], &mut out);
         }
     }
+    (band.rgb, band.bytes) = (out.rgb, out.bytes);
+    out.encode
+}
+
+/// A flat- or Gouraud-shaded run `s..e` of triangle `t` (at most [`GATHER`] pixels):
+/// [`Prepared::shade_span_with`], its texels as per-sample albedo if the material is
+/// textured, then encoded straight to its pixels.
+#[allow(clippy::too_many_arguments, reason = "one call site, the shading loop's state passed through")]
+fn shade_cheap(
+    scene: &Scene,
+    vis: &Visibility,
+    cheap: &Prepared<'_>,
+    prepared: &PreparedScene<'_>,
+    k: usize,
+    t: u32,
+    s: usize,
+    e: usize,
+    albedo: &mut [Vec<f32>; 3],
+    out: &mut Out<'_>,
+    base: usize,
+) {
+    let n = e - s;
+    let bary = Soa3 { x: &vis.bary[0][s..e], y: &vis.bary[1][s..e], z: &vis.bary[2][s..e] };
+    let mut span = Span::new(bary);
+    if scene.textured[k] {
+        let tri = scene.triangle(t as usize);
+        for c in albedo.iter_mut() {
+            c.clear();
+        }
+        for j in 0..n {
+            let c = scene.texture.sample(tri.position_at(Vec3::new(bary.x[j], bary.y[j], bary.z[j])));
+            for (a, v) in albedo.iter_mut().zip([c.r, c.g, c.b]) {
+                a.push(v);
+            }
+        }
+        span = span.with_diffuse(SoaRgb { r: &albedo[0], g: &albedo[1], b: &albedo[2] });
+    }
+    let [r, g, b] = &mut out.rgb;
+    cheap.shade_span_with(prepared, span, SoaRgbMut { r: &mut r[..n], g: &mut g[..n], b: &mut b[..n] }).unwrap();
+    let time = Instant::now();
+    let (a, z) = ((s - base) * 3, (e - base) * 3);
+    srgb::encode_rgb8(&r[..n], &g[..n], &b[..n], &mut out.pixels[a..z]).unwrap();
+    out.encode += time.elapsed();
 }
 
 /// One prepared scene per material (Phong shading's batch calls read it).
@@ -507,83 +688,117 @@ fn prepare_scenes<'a>(scene: &Scene, lighting: &Lighting<'a>) -> Vec<PreparedSce
     scene.materials.iter().map(|m| PreparedScene::at(lighting, m, Precision::Srgb8)).collect()
 }
 
-fn background(pixels: usize) -> [Vec<f32>; 3] {
-    [vec![BACKGROUND.r; pixels], vec![BACKGROUND.g; pixels], vec![BACKGROUND.b; pixels]]
+/// Path (b)'s buffers, kept from frame to frame as a renderer keeps its framebuffer (and
+/// path (a) keeps its own): the pixel counts, the choice, the bands' gather buffers and
+/// the output bytes.
+pub struct CrateFrame<'a> {
+    runs: Vec<Run>,
+    count: Vec<u32>,
+    choice: Choice<'a>,
+    bands: Vec<Band>,
+    /// The last frame's bytes, `[r, g, b, ...]`.
+    pub out: Vec<u8>,
 }
 
-/// Path (b), single-threaded: returns the bytes, the scheme counts and how many triangles
-/// the chooser was asked about (those covering at least `choose_from` pixels:
-/// [`CHOOSE_FROM`], or 0 to ask for every visible triangle).
-pub fn crate_path(
-    scene: &Scene,
+impl CrateFrame<'_> {
+    /// Empty buffers for `scene`'s materials, grown on the first frame.
+    pub fn new(scene: &Scene) -> CrateFrame<'_> {
+        let choice = Choice { slot: Vec::new(), prepared: Vec::new(), schemes: [0; 3], asked: 0, asking: Vec::new() };
+        let _ = scene;
+        CrateFrame { runs: Vec::new(), count: Vec::new(), choice, bands: Vec::new(), out: Vec::new() }
+    }
+
+    /// How many visible triangles the last frame shaded with each scheme (flat, Gouraud,
+    /// Phong), and how many of them the chooser was asked about.
+    pub fn schemes(&self) -> ([usize; 3], usize) {
+        (self.choice.schemes, self.choice.asked)
+    }
+}
+
+/// Path (b), single-threaded, into `frame.out`. The chooser is asked about the triangles
+/// covering at least `choose_from` pixels ([`CHOOSE_FROM`], or 0 to ask for every
+/// visible triangle).
+pub fn crate_path<'a>(
+    scene: &'a Scene,
     vis: &Visibility,
     stages: &mut Stages,
     choose_from: u32,
-) -> (Vec<u8>, [usize; 3], usize) {
+    frame: &mut CrateFrame<'a>,
+) {
     let lighting = scene.lighting();
     let pixels = vis.triangle.len();
     let t0 = Instant::now();
-    let count = count(scene, vis);
+    frame.count.resize(scene.mesh.triangles.len(), 0);
+    scan(vis, pixels, &mut frame.runs, &mut frame.count);
     let t1 = Instant::now();
     let tolerances: Vec<f32> = scene.materials.iter().map(tolerance).collect();
-    let choice = choose(&count, choose_from, |asked| {
-        asked.iter().map(|&t| choose_one(scene, &lighting, &tolerances, t)).collect()
+    choose(&frame.count, choose_from, &mut frame.choice, |asked, into| {
+        into.extend(asked.iter().map(|&t| choose_one(scene, &lighting, &tolerances, t)));
     });
     let t2 = Instant::now();
     let scenes = prepare_scenes(scene, &lighting);
-    let mut planes = background(pixels);
-    {
-        let [r, g, b] = &mut planes;
-        shade_pixels(scene, vis, &choice, &scenes, 0, [r, g, b]);
+    frame.out.resize(pixels * 3, 0);
+    if frame.bands.is_empty() {
+        frame.bands.push(Band::new(scene.materials.len()));
     }
+    let encode = shade_pixels(scene, vis, &frame.choice, &scenes, &frame.runs, 0, &mut frame.out, &mut frame.bands[0]);
     let t3 = Instant::now();
-    let mut out = vec![0; pixels * 3];
-    encode_planes([&planes[0], &planes[1], &planes[2]], &mut out);
-    let t4 = Instant::now();
-    *stages = Stages { raster: stages.raster, group: t1 - t0, choose: t2 - t1, shade: t3 - t2, encode: t4 - t3 };
-    (out, choice.schemes, choice.asked)
+    *stages = Stages { raster: stages.raster, group: t1 - t0, choose: t2 - t1, shade: t3 - t2 - encode, encode };
 }
 
-/// Path (b) with `rayon`: choose, shade and encode on every core, the image cut into eight
-/// bands that each gather their own samples (the count is serial).
+/// Path (b) with `rayon`, into `frame.out`: choose and shade on every core, the image cut
+/// into eight bands that each gather their own samples (the count is serial). The encode
+/// runs inside the bands: its column is the encoder's time summed over the bands and
+/// divided by the thread count, and the shade column the rest of the bands' wall time.
 #[cfg(feature = "rayon")]
-pub fn crate_path_par(
-    scene: &Scene,
+pub fn crate_path_par<'a>(
+    scene: &'a Scene,
     vis: &Visibility,
     stages: &mut Stages,
     choose_from: u32,
-) -> (Vec<u8>, [usize; 3], usize) {
+    frame: &mut CrateFrame<'a>,
+) {
     use rayon::prelude::*;
     let lighting = scene.lighting();
     let pixels = vis.triangle.len();
+    // Eight bands: enough for rayon to balance two to four threads.
+    const BANDS: usize = 8;
+    let band = pixels.div_ceil(BANDS).max(1);
     let t0 = Instant::now();
-    let count = count(scene, vis);
+    frame.count.resize(scene.mesh.triangles.len(), 0);
+    scan(vis, band, &mut frame.runs, &mut frame.count);
     let t1 = Instant::now();
     let tolerances: Vec<f32> = scene.materials.iter().map(tolerance).collect();
-    let choice = choose(&count, choose_from, |asked| {
-        asked.par_iter().map(|&t| choose_one(scene, &lighting, &tolerances, t)).collect()
+    choose(&frame.count, choose_from, &mut frame.choice, |asked, into| {
+        asked.par_iter().map(|&t| choose_one(scene, &lighting, &tolerances, t)).collect_into_vec(into);
     });
     let t2 = Instant::now();
     let scenes = prepare_scenes(scene, &lighting);
-    let mut planes = background(pixels);
-    // Eight bands: enough for rayon to balance two to four threads, few enough that each
-    // band's lazily prepared triangles (a cache per band) are rarely prepared twice.
-    let band = pixels.div_ceil(8).max(1);
-    {
-        let [r, g, b] = &mut planes;
-        let bands = r.par_chunks_mut(band).zip(g.par_chunks_mut(band)).zip(b.par_chunks_mut(band));
-        bands.enumerate().for_each(|(i, ((r, g), b))| shade_pixels(scene, vis, &choice, &scenes, i * band, [r, g, b]));
-    }
+    frame.out.resize(pixels * 3, 0);
+    frame.bands.resize_with(BANDS, || Band::new(scene.materials.len()));
+    let (choice, runs) = (&frame.choice, &frame.runs);
+    let encode: Duration = frame
+        .out
+        .par_chunks_mut(band * 3)
+        .zip(frame.bands.par_iter_mut())
+        .enumerate()
+        .map(|(i, (bytes, state))| {
+            // The band's runs (the scan cut runs where bands start).
+            let (a, z) = (i * band, (i + 1) * band);
+            let from = runs.partition_point(|r| (r.start as usize) < a);
+            let to = runs.partition_point(|r| (r.start as usize) < z);
+            shade_pixels(scene, vis, choice, &scenes, &runs[from..to], a, bytes, state)
+        })
+        .sum();
     let t3 = Instant::now();
-    let mut out = vec![0; pixels * 3];
-    out.par_chunks_mut(band * 3).enumerate().for_each(|(i, bytes)| {
-        let s = i * band;
-        let e = s + bytes.len() / 3;
-        encode_planes([&planes[0][s..e], &planes[1][s..e], &planes[2][s..e]], bytes);
-    });
-    let t4 = Instant::now();
-    *stages = Stages { raster: stages.raster, group: t1 - t0, choose: t2 - t1, shade: t3 - t2, encode: t4 - t3 };
-    (out, choice.schemes, choice.asked)
+    let encode = encode / rayon::current_num_threads() as u32;
+    *stages = Stages {
+        raster: stages.raster,
+        group: t1 - t0,
+        choose: t2 - t1,
+        shade: (t3 - t2).saturating_sub(encode),
+        encode,
+    };
 }
 
 /// Largest per-channel difference in codes, and the share of pixels that differ at all.

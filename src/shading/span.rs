@@ -554,7 +554,7 @@ fn interpolate_chunk(p: &PhongShading<'_>, w: [&[f32]; 3], n: [&mut [f32]; 3], q
 /// that is not finite (an edge overflowed, or NaN input), `w₀·p₀ + w₁·p₁ + w₂·p₂`, as
 /// `position_at`'s cold path. `w₀` is read only there.
 #[inline(always)]
-fn interpolate(v: &[Vec3; 3], w: [&[f32]; 3], out: [&mut [f32]; 3]) {
+pub(super) fn interpolate(v: &[Vec3; 3], w: [&[f32]; 3], out: [&mut [f32]; 3]) {
     let [p0, p1, p2] = *v;
     let (e1, e2) = (p1 - p0, p2 - p0);
     let [ox, oy, oz] = out;
@@ -576,7 +576,7 @@ fn interpolate(v: &[Vec3; 3], w: [&[f32]; 3], out: [&mut [f32]; 3]) {
 /// is kept (the batch then gives NaN, as `at` does). `m` is left unnormalised: the batch
 /// loop normalises every normal anyway.
 #[inline(always)]
-fn interpolate_normals(normals: &[Vec3; 3], face: Vec3, w: [&[f32]; 3], out: [&mut [f32]; 3]) {
+pub(super) fn interpolate_normals(normals: &[Vec3; 3], face: Vec3, w: [&[f32]; 3], out: [&mut [f32]; 3]) {
     let [n0, n1, n2] = *normals;
     let [ox, oy, oz] = out;
     // One fused pass over zipped slices (no indexing, so no bounds checks in the way of
