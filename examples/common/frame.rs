@@ -481,14 +481,24 @@ impl Gather {
     /// the run lands in the slack or is overwritten by the next run.
     fn push(&mut self, vis: &Visibility, t: u32, s: usize, n: usize, base: usize) {
         let o = self.len;
-        let m = if n <= BLOCK && s + BLOCK <= vis.triangle.len() { BLOCK } else { n };
-        self.ids[o..o + m].fill(t);
-        for (dst, src) in self.bary.iter_mut().zip(&vis.bary) {
-            dst[o..o + m].copy_from_slice(&src[s..s + m]);
-        }
         let first = (s - base) as u32;
-        for (p, i) in self.pixels[o..o + m].iter_mut().zip(first..) {
-            *p = i;
+        if n <= BLOCK && s + BLOCK <= vis.triangle.len() {
+            // Constant lengths: vector moves, no `memcpy` call.
+            self.ids[o..o + BLOCK].fill(t);
+            for (dst, src) in self.bary.iter_mut().zip(&vis.bary) {
+                dst[o..o + BLOCK].copy_from_slice(&src[s..s + BLOCK]);
+            }
+            for (p, i) in self.pixels[o..o + BLOCK].iter_mut().zip(first..) {
+                *p = i;
+            }
+        } else {
+            self.ids[o..o + n].fill(t);
+            for (dst, src) in self.bary.iter_mut().zip(&vis.bary) {
+                dst[o..o + n].copy_from_slice(&src[s..s + n]);
+            }
+            for (p, i) in self.pixels[o..o + n].iter_mut().zip(first..) {
+                *p = i;
+            }
         }
         self.len += n;
     }
