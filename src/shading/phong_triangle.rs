@@ -322,6 +322,33 @@ mod tests {
     }
 
     #[test]
+    fn an_overflowing_edge_takes_the_weighted_sum_as_position_at_does() {
+        // Corners of opposite sign near f32::MAX: p₁ − p₀ overflows, so `position_at` (and
+        // the pass) fall back to w₀·p₀ + w₁·p₁ + w₂·p₂ for every sample of this triangle.
+        let big = 3.0e38_f32;
+        let tri = Triangle::new([Vec3::splat(-big), Vec3::new(big, 0.0, 0.0), Vec3::new(0.0, big, 0.0)], [Vec3::Z; 3]);
+        let table = [PhongTriangle::new(&tri)];
+        let w0 = [1.0, 0.5, 0.25, 0.0, 0.2];
+        let w1 = [0.0, 0.5, 0.25, 1.0, 0.3];
+        let w2 = [0.0, 0.0, 0.5, 0.0, 0.5];
+        let (mut nx, mut ny, mut nz) = ([0.0; 5], [0.0; 5], [0.0; 5]);
+        let (mut px, mut py, mut pz) = ([0.0; 5], [0.0; 5], [0.0; 5]);
+        PhongTriangle::interpolate_many(
+            &table,
+            &[0; 5],
+            Soa3 { x: &w0, y: &w1, z: &w2 },
+            Soa3Mut { x: &mut nx, y: &mut ny, z: &mut nz },
+            Some(Soa3Mut { x: &mut px, y: &mut py, z: &mut pz }),
+        )
+        .unwrap();
+        for i in 0..5 {
+            let want = tri.position_at(Vec3::new(w0[i], w1[i], w2[i]));
+            assert!(want.is_finite(), "sample {i}: {want}");
+            assert_eq!(Vec3::new(px[i], py[i], pz[i]), want, "sample {i}");
+        }
+    }
+
+    #[test]
     fn a_short_slice_names_itself_and_writes_nothing() {
         let a = PhongTriangle::new(&Triangle::new([Vec3::ZERO, Vec3::X, Vec3::Y], [Vec3::X; 3]));
         let w = [1.0_f32; 2];

@@ -558,16 +558,38 @@ pub(super) fn interpolate(v: &[Vec3; 3], w: [&[f32]; 3], out: [&mut [f32]; 3]) {
     let [p0, p1, p2] = *v;
     let (e1, e2) = (p1 - p0, p2 - p0);
     let [ox, oy, oz] = out;
+    // The fast form for every sample, and whether all came out finite (one test per
+    // chunk, not a select per sample: the cold form is almost never needed).
+    let mut finite = true;
+    {
+        let outs = ox.iter_mut().zip(oy.iter_mut()).zip(oz.iter_mut());
+        let weights = w[1].iter().zip(w[2]);
+        for (((ox, oy), oz), (&w1, &w2)) in outs.zip(weights) {
+            *ox = p0.x + e1.x * w1 + e2.x * w2;
+            *oy = p0.y + e1.y * w1 + e2.y * w2;
+            *oz = p0.z + e1.z * w1 + e2.z * w2;
+            finite &= ox.is_finite() & oy.is_finite() & oz.is_finite();
+        }
+    }
+    if !finite {
+        interpolate_cold(v, w, [ox, oy, oz]);
+    }
+}
+
+/// [`interpolate`]'s cold form: where a sample's fast form is not finite, `w₀·p₀ + w₁·p₁ +
+/// w₂·p₂` per component, as `Triangle::position_at`'s cold path.
+#[cold]
+fn interpolate_cold(v: &[Vec3; 3], w: [&[f32]; 3], out: [&mut [f32]; 3]) {
+    let [p0, p1, p2] = *v;
+    let [ox, oy, oz] = out;
     let outs = ox.iter_mut().zip(oy.iter_mut()).zip(oz.iter_mut());
     let weights = w[0].iter().zip(w[1]).zip(w[2]);
     for (((ox, oy), oz), ((&w0, &w1), &w2)) in outs.zip(weights) {
-        let x = p0.x + e1.x * w1 + e2.x * w2;
-        let y = p0.y + e1.y * w1 + e2.y * w2;
-        let z = p0.z + e1.z * w1 + e2.z * w2;
-        let finite = x.is_finite() && y.is_finite() && z.is_finite();
-        *ox = if finite { x } else { p0.x * w0 + p1.x * w1 + p2.x * w2 };
-        *oy = if finite { y } else { p0.y * w0 + p1.y * w1 + p2.y * w2 };
-        *oz = if finite { z } else { p0.z * w0 + p1.z * w1 + p2.z * w2 };
+        if !(ox.is_finite() && oy.is_finite() && oz.is_finite()) {
+            *ox = p0.x * w0 + p1.x * w1 + p2.x * w2;
+            *oy = p0.y * w0 + p1.y * w1 + p2.y * w2;
+            *oz = p0.z * w0 + p1.z * w1 + p2.z * w2;
+        }
     }
 }
 
