@@ -4,9 +4,14 @@
 //! one visibility buffer:
 //! (a) per pixel `Lighting::shade` on the interpolated normal, then `Srgb8::from_linear`;
 //! (b) `Scheme::cheapest` per triangle where it can pay, one `PreparedScene` per material,
-//!     the Phong-shaded runs of many triangles gathered into one batch call per 4096
-//!     samples, flat and Gouraud runs as spans, then the batch encoder — single-threaded,
-//!     and with `rayon` when built with `--features rayon`.
+//!     the Phong-shaded runs of many triangles gathered per material (triangle and weights
+//!     only), each 1024 samples interpolated in one pass from a `PhongTriangle` table
+//!     prepared once with the scene (`PhongTriangle::interpolate_many`), shaded in one batch
+//!     call, encoded with the batch encoder and copied to their pixels; flat and Gouraud runs
+//!     as spans — single-threaded, and with `rayon` when built with `--features rayon`.
+//!
+//! Both paths keep their frame buffers from frame to frame, as a renderer keeps its
+//! framebuffer, so neither pays for fresh pages each frame.
 //!
 //! ```text
 //! cargo run --release --features rayon --example frame          # docs/img/frame.png + table

@@ -12,13 +12,20 @@
 //!   the position, [`Lighting::shade`] (for the textured ground `Lighting::shade_parts`,
 //!   the texel multiplying the diffuse part), then [`Srgb8::from_linear`]. This is also the exact
 //!   per-pixel Phong shading that (b) is measured against.
-//! - (b) the crate's path: the pixels each triangle covers counted (group); per visible
-//!   triangle [`Scheme::cheapest`] where it can pay (from [`CHOOSE_FROM`] pixels; smaller
-//!   triangles are Phong-shaded) and [`Scheme::prepare`] (choose); one
-//!   [`PreparedScene`] per material, the visibility buffer cut into runs of one triangle,
-//!   Phong runs interpolated into their material's buffer and shaded [`GATHER`] samples
-//!   per batch call (`Precision::Srgb8`; the ground's texels as per-sample albedo), flat
-//!   and Gouraud runs as spans (shade); then the batch sRGB encoder [`srgb::encode_rgb8`].
+//! - (b) the crate's path: the visibility buffer cut into runs of one triangle and the
+//!   pixels each triangle covers counted ([`scan`], the `group` stage); per visible triangle
+//!   [`Scheme::cheapest`] where it can pay (from [`CHOOSE_FROM`] pixels; smaller triangles
+//!   are Phong-shaded) and [`Scheme::prepare`] (choose); one [`PreparedScene`] per
+//!   material; each Phong run's triangle and weights gathered into its material's buffer,
+//!   and per [`GATHER`] samples one pass of [`PhongTriangle::interpolate_many`] over the
+//!   scene's table (prepared once, with the scene), the floor's texels looked up, one batch
+//!   call (`Precision::Srgb8`; the texels as per-sample albedo), the batch sRGB encoder
+//!   [`srgb::encode_rgb8`] and a copy of each sample's bytes to its pixel; flat and Gouraud
+//!   runs as spans. The encoder runs inside the shade stage, per flush; its time is
+//!   measured there and reported as the `encode` stage.
+//!
+//! Both paths keep their buffers from frame to frame ([`NaiveFrame`], [`CrateFrame`]), as a
+//! renderer keeps its framebuffer.
 
 use super::mesh::{self, Mesh};
 use super::raster::Camera;
@@ -711,10 +718,10 @@ pub struct CrateFrame<'a> {
 }
 
 impl CrateFrame<'_> {
-    /// Empty buffers for `scene`'s materials, grown on the first frame.
-    pub fn new(scene: &Scene) -> CrateFrame<'_> {
+    /// Empty buffers, grown on the first frame; `_scene` only ties the frame's prepared
+    /// triangles (which borrow the scene's lights) to the scene.
+    pub fn new(_scene: &Scene) -> CrateFrame<'_> {
         let choice = Choice { slot: Vec::new(), prepared: Vec::new(), schemes: [0; 3], asked: 0, asking: Vec::new() };
-        let _ = scene;
         CrateFrame { runs: Vec::new(), count: Vec::new(), choice, bands: Vec::new(), out: Vec::new() }
     }
 
