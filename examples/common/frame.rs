@@ -75,32 +75,33 @@ impl Texture {
         Texture { size, texels }
     }
 
-    /// The texel index under world position `p`.
+    /// The texel index under world position `p`: texel `(⌊u·size⌋ mod size, ⌊v·size⌋ mod
+    /// size)`, repeating.
     ///
-    /// Both paths use it. `size` is a power of two, so `% size` is a mask; `floor` is
-    /// written out (a default x86-64 build has no rounding instruction and calls `floorf`):
-    /// for `|u| < 2³¹` truncating and stepping down where that rounded up is exactly
-    /// `floor`.
+    /// Both paths use it. `size` is a power of two, so `mod size` is a mask. `⌊·⌋` is
+    /// written without a float-to-integer conversion (a default x86-64 build has no
+    /// rounding instruction, and Rust's saturating `as` keeps a loop of lookups scalar):
+    /// adding `1.5·2²³` rounds `x` (|x| < 2²²) to the nearest integer, held in the low
+    /// mantissa bits of the sum (`2²² + round(x)`, which is `round(x)` mod `size`); one is
+    /// taken off where that rounded up. Float adds, a compare and integer masks: the loop
+    /// over a gather's samples vectorises.
     pub fn index(&self, p: Vec3) -> usize {
         let n = self.size as f32;
-        let (u, v) = (p.x * 0.5, p.z * 0.5);
-        // In 32 bits, so that a loop of lookups' index computation vectorises.
         let mask = self.size as u32 - 1;
-        let x = ((u - floor(u)) * n) as i32 as u32 & mask;
-        let y = ((v - floor(v)) * n) as i32 as u32 & mask;
-        (y * self.size as u32 + x) as usize
+        let texel = |x: f32| {
+            const MAGIC: f32 = 12_582_912.0; // 1.5·2²³
+            let t = x + MAGIC;
+            let down = u32::from(t - MAGIC > x);
+            t.to_bits().wrapping_sub(down) & mask
+        };
+        let (x, y) = (texel(p.x * 0.5 * n), texel(p.z * 0.5 * n));
+        ((y << self.size.trailing_zeros()) | x) as usize
     }
 
     pub fn sample(&self, p: Vec3) -> Rgb {
         let [r, g, b, _] = self.texels[self.index(p)];
         Rgb::new(r, g, b)
     }
-}
-
-/// `⌊x⌋` for `|x| < 2³¹` (the floor's coordinates; NaN gives 0, as `as` does).
-fn floor(x: f32) -> f32 {
-    let t = x as i32 as f32;
-    if t > x { t - 1.0 } else { t }
 }
 
 /// Geometry, a material per triangle, lights and camera.
