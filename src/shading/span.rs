@@ -27,7 +27,10 @@
 //!   [`PreparedScene`] built once per material;
 //! - gathering: [`PhongShading::interpolate`] writes the spans of many triangles of one
 //!   material into one buffer of normals and positions, and one
-//!   [`PreparedScene::shade`] call per few thousand samples shades them all.
+//!   [`PreparedScene::shade`] call per few thousand samples shades them all. A deferred
+//!   renderer gathers only each sample's triangle and weights and interpolates the whole
+//!   buffer in one pass with [`PhongTriangle::interpolate_many`](super::PhongTriangle::interpolate_many),
+//!   from a table of [`PhongTriangle`](super::PhongTriangle)s prepared once per mesh.
 
 use super::phong_shading::PhongShading;
 use super::scheme::Prepared;
