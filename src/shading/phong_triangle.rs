@@ -113,7 +113,7 @@ impl PhongTriangle {
     ///   same bits as `PhongShading::new(…, &triangle).interpolate(…)` on each sample, and
     ///   shading them gives the bits of [`Prepared::shade_span`](super::Prepared::shade_span).
     /// - Consecutive samples of one triangle (a visibility buffer's runs along a row) are
-    ///   interpolated [`LANES`] at a time with that triangle's data held in registers;
+    ///   interpolated 16 at a time with that triangle's data held in registers;
     ///   samples need not be grouped, but the pass is fastest when they are.
     /// - An index not below `table.len()` gives NaN normals and positions (and so NaN
     ///   colours from the batch), never a panic.
