@@ -40,10 +40,15 @@ use crate::power::{Exact, PowerKernel, Precision};
 use crate::{Lighting, Rgb, ShadeParts, Source, Viewer};
 use glam::Vec3;
 
-/// Samples a Phong-shaded span interpolates per batch call: 256 samples of normals and
-/// positions are 6 KiB of stack, in L1 with the output chunk, and long enough that the
-/// batch call's per-call set-up (preparing the lights) is amortised.
-pub const SPAN_CHUNK: usize = 256;
+/// Samples a Phong-shaded span interpolates per batch call: 1024 on 64-bit targets, 256
+/// elsewhere.
+///
+/// 1024 samples of normals and positions are 24 KiB of stack, in L1 with the output chunk,
+/// and each batch call's set-up and its loop's tail are spread over four times as many
+/// samples as with 256 (`cargo bench --bench span`, sun scene: the span from 2.0× to
+/// 1.65× the batch on pre-interpolated normals). On 32-bit targets (microcontrollers, whose
+/// whole RAM may be a few tens of KiB) 256 samples keep the buffers at 6 KiB.
+pub const SPAN_CHUNK: usize = if cfg!(target_pointer_width = "64") { 1024 } else { 256 };
 
 /// The samples of a span: their barycentric weights and, optionally, per-sample colours
 /// (a texture's) that multiply the material's reflectances, as in the batch path's
