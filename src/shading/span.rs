@@ -27,7 +27,10 @@
 //!   [`PreparedScene`] built once per material;
 //! - gathering: [`PhongShading::interpolate`] writes the spans of many triangles of one
 //!   material into one buffer of normals and positions, and one
-//!   [`PreparedScene::shade`] call per few thousand samples shades them all.
+//!   [`PreparedScene::shade`] call per few thousand samples shades them all. A deferred
+//!   renderer gathers only each sample's triangle and weights and interpolates the whole
+//!   buffer in one pass with [`PhongTriangle::interpolate_many`](super::PhongTriangle::interpolate_many),
+//!   from a table of [`PhongTriangle`](super::PhongTriangle)s prepared once per mesh.
 
 use super::phong_shading::PhongShading;
 use super::scheme::Prepared;
@@ -37,10 +40,15 @@ use crate::power::{Exact, PowerKernel, Precision};
 use crate::{Lighting, Rgb, ShadeParts, Source, Viewer};
 use glam::Vec3;
 
-/// Samples a Phong-shaded span interpolates per batch call: 256 samples of normals and
-/// positions are 6 KiB of stack, in L1 with the output chunk, and long enough that the
-/// batch call's per-call set-up (preparing the lights) is amortised.
-pub const SPAN_CHUNK: usize = 256;
+/// Samples a Phong-shaded span interpolates per batch call: 1024 on 64-bit targets, 256
+/// elsewhere.
+///
+/// 1024 samples of normals and positions are 24 KiB of stack, in L1 with the output chunk,
+/// and each batch call's set-up and its loop's tail are spread over four times as many
+/// samples as with 256 (`cargo bench --bench span`, sun scene: the span from 2.0× to
+/// 1.65× the batch on pre-interpolated normals). On 32-bit targets (microcontrollers, whose
+/// whole RAM may be a few tens of KiB) 256 samples keep the buffers at 6 KiB.
+pub const SPAN_CHUNK: usize = if cfg!(target_pointer_width = "64") { 1024 } else { 256 };
 
 /// The samples of a span: their barycentric weights and, optionally, per-sample colours
 /// (a texture's) that multiply the material's reflectances, as in the batch path's
@@ -554,20 +562,42 @@ fn interpolate_chunk(p: &PhongShading<'_>, w: [&[f32]; 3], n: [&mut [f32]; 3], q
 /// that is not finite (an edge overflowed, or NaN input), `w₀·p₀ + w₁·p₁ + w₂·p₂`, as
 /// `position_at`'s cold path. `w₀` is read only there.
 #[inline(always)]
-fn interpolate(v: &[Vec3; 3], w: [&[f32]; 3], out: [&mut [f32]; 3]) {
+pub(super) fn interpolate(v: &[Vec3; 3], w: [&[f32]; 3], out: [&mut [f32]; 3]) {
     let [p0, p1, p2] = *v;
     let (e1, e2) = (p1 - p0, p2 - p0);
+    let [ox, oy, oz] = out;
+    // The fast form for every sample, and whether all came out finite (one test per
+    // chunk, not a select per sample: the cold form is almost never needed).
+    let mut finite = true;
+    {
+        let outs = ox.iter_mut().zip(oy.iter_mut()).zip(oz.iter_mut());
+        let weights = w[1].iter().zip(w[2]);
+        for (((ox, oy), oz), (&w1, &w2)) in outs.zip(weights) {
+            *ox = p0.x + e1.x * w1 + e2.x * w2;
+            *oy = p0.y + e1.y * w1 + e2.y * w2;
+            *oz = p0.z + e1.z * w1 + e2.z * w2;
+            finite &= ox.is_finite() & oy.is_finite() & oz.is_finite();
+        }
+    }
+    if !finite {
+        interpolate_cold(v, w, [ox, oy, oz]);
+    }
+}
+
+/// [`interpolate`]'s cold form: where a sample's fast form is not finite, `w₀·p₀ + w₁·p₁ +
+/// w₂·p₂` per component, as `Triangle::position_at`'s cold path.
+#[cold]
+fn interpolate_cold(v: &[Vec3; 3], w: [&[f32]; 3], out: [&mut [f32]; 3]) {
+    let [p0, p1, p2] = *v;
     let [ox, oy, oz] = out;
     let outs = ox.iter_mut().zip(oy.iter_mut()).zip(oz.iter_mut());
     let weights = w[0].iter().zip(w[1]).zip(w[2]);
     for (((ox, oy), oz), ((&w0, &w1), &w2)) in outs.zip(weights) {
-        let x = p0.x + e1.x * w1 + e2.x * w2;
-        let y = p0.y + e1.y * w1 + e2.y * w2;
-        let z = p0.z + e1.z * w1 + e2.z * w2;
-        let finite = x.is_finite() && y.is_finite() && z.is_finite();
-        *ox = if finite { x } else { p0.x * w0 + p1.x * w1 + p2.x * w2 };
-        *oy = if finite { y } else { p0.y * w0 + p1.y * w1 + p2.y * w2 };
-        *oz = if finite { z } else { p0.z * w0 + p1.z * w1 + p2.z * w2 };
+        if !(ox.is_finite() && oy.is_finite() && oz.is_finite()) {
+            *ox = p0.x * w0 + p1.x * w1 + p2.x * w2;
+            *oy = p0.y * w0 + p1.y * w1 + p2.y * w2;
+            *oz = p0.z * w0 + p1.z * w1 + p2.z * w2;
+        }
     }
 }
 
@@ -576,7 +606,7 @@ fn interpolate(v: &[Vec3; 3], w: [&[f32]; 3], out: [&mut [f32]; 3]) {
 /// is kept (the batch then gives NaN, as `at` does). `m` is left unnormalised: the batch
 /// loop normalises every normal anyway.
 #[inline(always)]
-fn interpolate_normals(normals: &[Vec3; 3], face: Vec3, w: [&[f32]; 3], out: [&mut [f32]; 3]) {
+pub(super) fn interpolate_normals(normals: &[Vec3; 3], face: Vec3, w: [&[f32]; 3], out: [&mut [f32]; 3]) {
     let [n0, n1, n2] = *normals;
     let [ox, oy, oz] = out;
     // One fused pass over zipped slices (no indexing, so no bounds checks in the way of
