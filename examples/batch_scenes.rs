@@ -82,12 +82,15 @@ fn main() {
     // `BATCH_SCENES_ONLY=<text>` keeps the cases whose name contains it (for `perf record`);
     // the ratios are then skipped.
     let only = std::env::var("BATCH_SCENES_ONLY").ok();
+    // `BATCH_SCENES_ROUNDS=<n>` runs more rounds (a profile needs seconds, not milliseconds).
+    let rounds = std::env::var("BATCH_SCENES_ROUNDS").ok().and_then(|r| r.parse().ok()).unwrap_or(ROUNDS);
     if let Some(o) = &only {
-        cases.retain(|c| c.name.contains(o.as_str()));
+        // A trailing `$` asks for the whole name.
+        cases.retain(|c| o.strip_suffix('$').map_or(c.name.contains(o.as_str()), |w| c.name == w));
     }
     let mut out = [vec![0.0f32; TILE], vec![0.0; TILE], vec![0.0; TILE]];
     let mut t = vec![Vec::new(); cases.len()];
-    for _ in 0..ROUNDS {
+    for _ in 0..rounds {
         for (c, ts) in cases.iter().zip(&mut t) {
             let scene = Lighting::new(scenario::AMBIENT, &c.lights, c.viewer);
             let m = scenario::material(c.shininess);
@@ -122,7 +125,7 @@ fn main() {
             s.lines().find(|l| l.starts_with("model name")).map(|l| l.split(':').nth(1).unwrap_or("").trim().to_owned())
         })
         .unwrap_or_else(|| "unknown CPU".to_owned());
-    println!("{cpu}, {ROUNDS} interleaved rounds of {REPS} × {TILE} samples\n");
+    println!("{cpu}, {rounds} interleaved rounds of {REPS} × {TILE} samples\n");
     println!("| case | ns/sample (median) | min | max |\n|---|---:|---:|---:|");
     for (c, ts) in cases.iter().zip(&t) {
         let mut v = ts.clone();

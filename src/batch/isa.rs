@@ -186,16 +186,13 @@ impl<const FMA: bool> Isa for Portable<FMA> {
     }
     #[inline(always)]
     fn load(self, s: &[f32]) -> [f32; PW] {
-        // Always `PW` values here (the loop's lengths); zeros otherwise, never a panic
-        // (the no-panic proof: unlike the x86 loops', this loop's lengths are not all
-        // known to the optimiser).
-        s.first_chunk::<PW>().copied().unwrap_or([0.0; PW])
+        let mut a = [0.0; PW];
+        a.copy_from_slice(&s[..PW]);
+        a
     }
     #[inline(always)]
     fn store(self, s: &mut [f32], v: [f32; PW]) {
-        if let Some(d) = s.first_chunk_mut::<PW>() {
-            *d = v;
-        }
+        s[..PW].copy_from_slice(&v);
     }
     #[inline(always)]
     fn mul(self, a: [f32; PW], b: [f32; PW]) -> [f32; PW] {

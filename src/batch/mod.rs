@@ -350,7 +350,8 @@ impl<'a> Samples<'a> {
 
     /// [`slice`](Samples::slice), `None` if `range` is out of range of any slice: every
     /// slice of `Some` has the length `range.len()`, which the optimiser then knows (the
-    /// vector loop's bounds checks go away).
+    /// vector loop's bounds checks go away). Inlined: the loop calls it per iteration.
+    #[inline(always)]
     fn try_slice(&self, range: core::ops::Range<usize>) -> Option<Samples<'a>> {
         let cut = |x: &'a [f32]| x.get(range.clone());
         let v = |s: Soa3<'a>| Some(Soa3 { x: cut(s.x)?, y: cut(s.y)?, z: cut(s.z)? });

@@ -914,31 +914,40 @@ fn whole_steps<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: boo
     // Out of range never happens (lengths are checked first); returning then, rather than
     // falling back to empty slices, keeps every length exactly `len` for the optimiser.
     let samples = samples.try_slice(0..len)?;
-    let (normals, positions) = (samples.normals, samples.positions);
     let SoaRgbMut { r, g, b } = out;
     let (Some(r), Some(g), Some(b)) = (r.get_mut(..len), g.get_mut(..len), b.get_mut(..len)) else { return None };
     let mut out = SoaRgbMut { r, g, b };
     let mut at = 0;
     while at + step <= len {
+        // This iteration's samples, every slice `step` long: the loads and stores below are
+        // then in bounds by construction (no check left); the one check per slice here is a
+        // branch, never taken (out of range cannot happen: the lengths are checked first).
+        let Some(blk) = samples.try_slice(at..at + step) else { break };
         let mut r = Regs::<I, U> { n: [[zero; U]; 3], p: [[zero; U]; 3] };
         for u in 0..U {
-            let i = at + u * I::W;
-            r.n[0][u] = isa.load(from(normals.x, i));
-            r.n[1][u] = isa.load(from(normals.y, i));
-            r.n[2][u] = isa.load(from(normals.z, i));
-            if let Some(p) = positions {
+            let i = u * I::W;
+            r.n[0][u] = isa.load(from(blk.normals.x, i));
+            r.n[1][u] = isa.load(from(blk.normals.y, i));
+            r.n[2][u] = isa.load(from(blk.normals.z, i));
+            if let Some(p) = blk.positions {
                 r.p[0][u] = isa.load(from(p.x, i));
                 r.p[1][u] = isa.load(from(p.y, i));
                 r.p[2][u] = isa.load(from(p.z, i));
             }
         }
-        let (o, fine) =
-            block::<I, U, K, P, A, S>(isa, ctx, scene, kernel, &r, ([samples.diffuse, samples.specular], at));
-        for u in 0..U {
-            let i = at + u * I::W;
-            isa.store(from_mut(out.r, i), o[0][u]);
-            isa.store(from_mut(out.g, i), o[1][u]);
-            isa.store(from_mut(out.b, i), o[2][u]);
+        let (o, fine) = block::<I, U, K, P, A, S>(isa, ctx, scene, kernel, &r, ([blk.diffuse, blk.specular], 0));
+        {
+            let (Some(or), Some(og), Some(ob)) =
+                (out.r.get_mut(at..at + step), out.g.get_mut(at..at + step), out.b.get_mut(at..at + step))
+            else {
+                break;
+            };
+            for u in 0..U {
+                let i = u * I::W;
+                isa.store(from_mut(or, i), o[0][u]);
+                isa.store(from_mut(og, i), o[1][u]);
+                isa.store(from_mut(ob, i), o[2][u]);
+            }
         }
         if fine != [all; U] {
             if tail {
