@@ -7,9 +7,10 @@
 //! symbol disappear; otherwise the link fails and names the wrapper. Built in release with
 //! fat LTO (see Cargo.toml), so the proof covers phong's code *and* everything it calls:
 //! glam, the std or libm maths, slice iteration over the lights, the CPU dispatch of the
-//! sRGB batch encoders, `PhongShading::interpolate` and the batch shading entry points. The
-//! span entry points have wrappers too, guarded only with `--features pending` until they
-//! are free of bounds checks (see their section below and `find-panics.py`).
+//! sRGB batch encoders, `PhongShading::interpolate`, the batch shading and the span entry
+//! points. `PhongTriangle::interpolate_many` has a wrapper too, guarded only with
+//! `--features pending` until it is free of bounds checks (see its section below and
+//! `find-panics.py`).
 //!
 //! What it proves: for every input (all f32 bit patterns, any slice of lights), these
 //! functions return; no `panic!`, bounds check, `unwrap` or arithmetic overflow check can
@@ -25,7 +26,7 @@ use no_panic::no_panic;
 use phong::batch::{self, BatchError, Loop, PreparedScene, Samples, Soa3, Soa3Mut, SoaRgb, SoaRgbMut};
 use phong::power::{Exact, Integer, Kernel, PolyFast, PolyFine, PolyWide, PowerKernel, Precision};
 use phong::reflection;
-use phong::shading::{Flat, Gouraud, PhongShading, Prepared, Scheme, Span, Triangle};
+use phong::shading::{Flat, Gouraud, PhongShading, PhongTriangle, Prepared, Scheme, Span, Triangle};
 use phong::srgb::{self, Srgb8};
 use phong::{Attenuation, Light, LightError, Lighting, Material, MaterialError, Rgb, ShadeParts, Spot, Viewer};
 use std::hint::black_box;
@@ -221,13 +222,12 @@ fn brdf_sample(b: &phong::brdf::Brdf, n: Vec3, v: Vec3, u: [f32; 2]) -> Option<p
 
 // --- The batch entry points (SoA slices of any lengths, any bits) ----------------------
 //
-// The sRGB batch encoders, `PhongShading::interpolate` and the batch shading entry points
-// (every loop: AVX-512, AVX2, portable; the prepared scene) are proved: their slices are
-// cut with `get` to the length the loop checks, so the optimiser removes every bounds check
-// on the x86 loops and keeps only non-panicking branches elsewhere. The span entry points
-// are not yet (`python3 find-panics.py` names the lines): their wrappers are guarded only
-// with `--features pending`, a build `.ci/no-panic-check` expects to fail naming exactly
-// these (and the control).
+// The sRGB batch encoders, `PhongShading::interpolate`, the batch shading entry points (every
+// loop: AVX-512, AVX2, portable; the prepared scene) and the span entry points are proved:
+// their slices are cut with `get` to the lengths the loops check, so no bounds check can
+// panic. `PhongTriangle::interpolate_many` is not yet (`python3 find-panics.py` names its
+// index sites in `interpolate_runs`): its wrapper is guarded only with `--features
+// pending`, a build `.ci/no-panic-check` expects to fail naming exactly it (and the control).
 
 #[cfg_attr(not(feature = "find-panics"), no_panic)]
 #[cfg_attr(feature = "find-panics", inline(never))]
@@ -279,14 +279,14 @@ fn batch_shade_kernel(
     batch::shade_kernel(s, m, k, samples, out)
 }
 
-#[cfg_attr(all(feature = "pending", not(feature = "find-panics")), no_panic)]
-#[cfg_attr(any(not(feature = "pending"), feature = "find-panics"), inline(never))]
+#[cfg_attr(not(feature = "find-panics"), no_panic)]
+#[cfg_attr(feature = "find-panics", inline(never))]
 fn span_shade(p: &Prepared<'_>, k: &PolyFast, span: Span<'_>, out: SoaRgbMut<'_>) -> Result<(), BatchError> {
     p.shade_span(k, span, out)
 }
 
-#[cfg_attr(all(feature = "pending", not(feature = "find-panics")), no_panic)]
-#[cfg_attr(any(not(feature = "pending"), feature = "find-panics"), inline(never))]
+#[cfg_attr(not(feature = "find-panics"), no_panic)]
+#[cfg_attr(feature = "find-panics", inline(never))]
 fn span_shade_at(p: &Prepared<'_>, q: Precision, span: Span<'_>, out: SoaRgbMut<'_>) -> Result<(), BatchError> {
     p.shade_span_at(q, span, out)
 }
@@ -301,6 +301,18 @@ fn prepared_scene_shade(p: &PreparedScene<'_>, samples: Samples<'_>, out: SoaRgb
 #[cfg_attr(feature = "find-panics", inline(never))]
 fn interpolate(p: &PhongShading<'_>, bary: Soa3<'_>, n: Soa3Mut<'_>, q: Option<Soa3Mut<'_>>) -> Result<(), BatchError> {
     p.interpolate(bary, n, q)
+}
+
+#[cfg_attr(all(feature = "pending", not(feature = "find-panics")), no_panic)]
+#[cfg_attr(any(not(feature = "pending"), feature = "find-panics"), inline(never))]
+fn interpolate_many(
+    table: &[PhongTriangle],
+    ids: &[u32],
+    bary: Soa3<'_>,
+    n: Soa3Mut<'_>,
+    q: Option<Soa3Mut<'_>>,
+) -> Result<(), BatchError> {
+    PhongTriangle::interpolate_many(table, ids, bary, n, q)
 }
 
 #[cfg_attr(not(feature = "find-panics"), no_panic)]
@@ -415,6 +427,13 @@ fn main() {
     let bary = Soa3 { x: &w0, y: &w1, z: &w2 };
     acc += f32::from(u8::from(interpolate(&pt, bary, Soa3Mut { x: &mut mx, y: &mut my, z: &mut mz }, q).is_ok()));
     acc += mx[black_box(2)] + qz[black_box(2)];
+    // Ids past the table (NaN samples, not a panic) and runs of any length.
+    let table = black_box(vec![PhongTriangle::new(&t); 2]);
+    let ids: Vec<u32> = (0..w0.len()).map(|i| black_box((i / 3 % 3) as u32)).collect();
+    let q = black_box(true).then_some(Soa3Mut { x: &mut qx, y: &mut qy, z: &mut qz });
+    let n = Soa3Mut { x: &mut mx, y: &mut my, z: &mut mz };
+    acc += f32::from(u8::from(interpolate_many(&table, &ids, bary, n, q).is_ok()));
+    acc += my[black_box(1)] + qx[black_box(1)];
     let mut px8 = black_box(vec![0u8; 4 * len]);
     acc += f32::from(u8::from(srgb_encode_rgb8(&r, &g, &bl, &mut px8[..3 * len]).is_ok()));
     acc += f32::from(u8::from(srgb_encode_rgba8(&r, &g, &bl, black_box(255), &mut px8).is_ok()));

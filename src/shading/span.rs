@@ -121,11 +121,13 @@ impl<'a> Span<'a> {
         Span { specular: Some(specular), ..self }
     }
 
-    /// Samples `start..end` of every slice (lengths already checked).
+    /// Samples `start..end` of every slice (lengths already checked; empty slices otherwise,
+    /// never a panic: `no-panic/` proves the span entry points).
     fn slice(&self, start: usize, end: usize) -> Span<'a> {
-        let c = |s: SoaRgb<'a>| SoaRgb { r: &s.r[start..end], g: &s.g[start..end], b: &s.b[start..end] };
+        let cut = |x: &'a [f32]| x.get(start..end).unwrap_or_default();
+        let c = |s: SoaRgb<'a>| SoaRgb { r: cut(s.r), g: cut(s.g), b: cut(s.b) };
         Span {
-            bary: Soa3 { x: &self.bary.x[start..end], y: &self.bary.y[start..end], z: &self.bary.z[start..end] },
+            bary: Soa3 { x: cut(self.bary.x), y: cut(self.bary.y), z: cut(self.bary.z) },
             diffuse: self.diffuse.map(c),
             specular: self.specular.map(c),
         }
@@ -428,11 +430,11 @@ fn gouraud([c0, c1, c2]: [Rgb; 3], bary: Soa3<'_>, out: SoaRgbMut<'_>) {
     }
     // `Gouraud::at`'s cold path: where the mix is NaN (a vertex colour ∞ times a weight 0),
     // `∞·0 → 0` channel by channel, the same operations as `Gouraud::at_limit`.
-    for i in 0..r.len() {
-        if r[i].is_nan() || g[i].is_nan() || b[i].is_nan() {
-            let w = Vec3::new(bary.x[i], bary.y[i], bary.z[i]);
+    for (i, ((r, g), b)) in r.iter_mut().zip(g.iter_mut()).zip(b.iter_mut()).enumerate() {
+        if r.is_nan() || g.is_nan() || b.is_nan() {
+            let w = Vec3::new(at(bary.x, i), at(bary.y, i), at(bary.z, i));
             let c = c0.mul_limit(Rgb::splat(w.x)) + c1.mul_limit(Rgb::splat(w.y)) + c2.mul_limit(Rgb::splat(w.z));
-            (r[i], g[i], b[i]) = (c.r, c.g, c.b);
+            (*r, *g, *b) = (c.r, c.g, c.b);
         }
     }
 }
@@ -441,9 +443,21 @@ fn gouraud([c0, c1, c2]: [Rgb; 3], bary: Soa3<'_>, out: SoaRgbMut<'_>) {
 /// albedo 1 where none is given.
 #[inline(always)]
 fn textured(ambient: f32, diffuse: f32, specular: f32, a_d: Option<&[f32]>, a_s: Option<&[f32]>, i: usize) -> f32 {
-    let d = a_d.map_or(diffuse, |a| a[i] * diffuse);
-    let s = a_s.map_or(specular, |a| a[i] * specular);
+    let d = a_d.map_or(diffuse, |a| at(a, i) * diffuse);
+    let s = a_s.map_or(specular, |a| at(a, i) * specular);
     ambient + d + s
+}
+
+/// `x[start..end]` of an output (in range; empty otherwise, never a panic: `no-panic/`).
+fn cut(x: &mut [f32], start: usize, end: usize) -> &mut [f32] {
+    x.get_mut(start..end).unwrap_or_default()
+}
+
+/// Sample `i` of a slice: in range wherever it is called (the lengths are checked first);
+/// NaN otherwise, never a panic (`no-panic/`).
+#[inline(always)]
+fn at(s: &[f32], i: usize) -> f32 {
+    s.get(i).copied().unwrap_or(f32::NAN)
 }
 
 /// `[r, g, b]`.
@@ -473,7 +487,7 @@ fn flat_textured(parts: &ShadeParts, span: &Span<'_>, out: SoaRgbMut<'_>) {
 fn gouraud_textured(parts: &[ShadeParts; 3], span: &Span<'_>, out: SoaRgbMut<'_>) {
     let (a_d, a_s) = (channels(span.diffuse), channels(span.specular));
     let w = span.bary;
-    let lerp = |v: [f32; 3], i: usize| v[0] * w.x[i] + v[1] * w.y[i] + v[2] * w.z[i];
+    let lerp = |v: [f32; 3], i: usize| v[0] * at(w.x, i) + v[1] * at(w.y, i) + v[2] * at(w.z, i);
     for (c, o) in [out.r, out.g, out.b].into_iter().enumerate() {
         let part = |f: fn(&ShadeParts) -> Rgb| parts.each_ref().map(|q| arr(f(q))[c]);
         let (a, d, s) = (part(|q| q.ambient), part(|q| q.diffuse), part(|q| q.specular));
@@ -532,7 +546,8 @@ fn phong_chunks<const N: usize>(
             diffuse: chunk.diffuse,
             specular: chunk.specular,
         };
-        shade(samples, SoaRgbMut { r: &mut out.r[start..end], g: &mut out.g[start..end], b: &mut out.b[start..end] })?;
+        let chunk = SoaRgbMut { r: cut(out.r, start, end), g: cut(out.g, start, end), b: cut(out.b, start, end) };
+        shade(samples, chunk)?;
         start = end;
     }
     Ok(())
