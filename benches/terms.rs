@@ -1,30 +1,19 @@
 //! Each reflection term and `Lighting::shade` with 1–4 and 16 lights, next to a naive,
 //! hand-written glam version of the same formula (no clamps beyond the formula's own
 //! `max`, no NaN or overflow handling, no scaled normalisation): the cost of the crate's
-//! guarantees, which should be close to nothing (issue 11's target: `shade` within 1.1×
-//! naive with 1–4 lights).
+//! guarantees, which should be close to nothing (target: `shade` within 1.1× naive with
+//! 1–4 lights).
 //!
 //! Run: `cargo bench --bench terms`. Each iteration evaluates 1024 samples. Before the
 //! criterion groups, an interleaved table prints `shade` / naive ratios measured in one run
 //! (rounds alternate the variants, the minimum and median per variant are kept):
 //! `cargo bench --bench terms -- --ratios-only` prints the table alone.
 //!
-//! **Which baseline is "the same formula".** `shade` normalises the normal (its contract
-//! takes a normal of any length, issue 15's "one normal policy"); the `naive` column uses
-//! it as given (the inputs are unit), the `naive+N` column normalises it with glam's
-//! `normalize`. The issue's target is against "a naive glam loop of the same formula",
-//! and the issue's own naive loops (the local scene's C peer, "normalise N, L, V, H per
-//! sample", and `benches/common/scenario.rs`) normalise `N`: so `naive+N` is the same
-//! formula, and the target is read against it. The `naive` column is kept beside it as
-//! the lower bound (what the formula costs without that part of the contract: 8 ns per
-//! sample here, because normalising `N` sits at the head of every sample's dependency
-//! chain).
-//!
-//! **Fairness, both ways.** Both sides read the same normals and positions, get the normal
-//! through `black_box` (so neither is folded; both pay the same store-and-reload of it),
-//! are inlined into the same kind of closure and sum all three channels; the lights are
-//! the same point lights (`Light::point`: attenuation `(1, 0, 0)`, so the factor is 1 and
-//! the naive formula without attenuation is the same formula).
+//! The work is not quite the same: `shade` normalises the normal (its contract takes a
+//! normal of any length, issue 15's "one normal policy"), the naive formula uses it as
+//! given (the inputs are unit). The headline ratio is against the naive formula as it is;
+//! the `naive+N` column is the naive formula with `N` normalised too (glam's `normalize`),
+//! to show what that part of the contract costs.
 //!
 //! `naive_shade` is always inlined, as `shade` is: left to the compiler it was called
 //! out of line in one build and inlined in the next (after an unrelated edit of this
