@@ -477,7 +477,7 @@ pub enum Loop {
 /// The first slice of `samples` and `out` whose length is not `normals.x`'s.
 fn check_lengths(samples: &Samples<'_>, out: &SoaRgbMut<'_>) -> Result<usize, BatchError> {
     let expected = samples.normals.x.len();
-    let mut named: [(&'static str, Option<usize>); 14] = [
+    let named: [(&'static str, Option<usize>); 14] = [
         ("normals.y", Some(samples.normals.y.len())),
         ("normals.z", Some(samples.normals.z.len())),
         ("positions.x", samples.positions.map(|p| p.x.len())),
@@ -493,14 +493,21 @@ fn check_lengths(samples: &Samples<'_>, out: &SoaRgbMut<'_>) -> Result<usize, Ba
         ("out.g", Some(out.g.len())),
         ("out.b", Some(out.b.len())),
     ];
-    for (slice, len) in &mut named {
-        if let Some(found) = *len
+    same_lengths(expected, &named)?;
+    Ok(expected)
+}
+
+/// [`BatchError::LengthMismatch`] naming the first slice whose length (`None`: a slice not
+/// given) is not `expected`; shared by every batch, span and interpolation entry point.
+pub(crate) fn same_lengths(expected: usize, named: &[(&'static str, Option<usize>)]) -> Result<(), BatchError> {
+    for &(slice, len) in named {
+        if let Some(found) = len
             && found != expected
         {
             return Err(BatchError::LengthMismatch { slice, expected, found });
         }
     }
-    Ok(expected)
+    Ok(())
 }
 
 /// [`shade`] on a chosen [`Loop`]; `Ok(false)` (after shading with [`Loop::Auto`]) if that

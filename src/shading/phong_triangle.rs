@@ -164,13 +164,7 @@ impl PhongTriangle {
             ("positions.y", positions.as_ref().map(|p| p.y.len())),
             ("positions.z", positions.as_ref().map(|p| p.z.len())),
         ];
-        for (slice, found) in lengths {
-            if let Some(found) = found
-                && found != expected
-            {
-                return Err(BatchError::LengthMismatch { slice, expected, found });
-            }
-        }
+        crate::batch::same_lengths(expected, &lengths)?;
         let Soa3Mut { x, y, z } = normals;
         interpolate_runs(table, ids, [bary.x, bary.y, bary.z], [x, y, z], positions.map(|q| [q.x, q.y, q.z]));
         Ok(())

@@ -363,13 +363,7 @@ impl PhongShading<'_> {
             ("positions.y", positions.as_ref().map(|p| p.y.len())),
             ("positions.z", positions.as_ref().map(|p| p.z.len())),
         ];
-        for (slice, found) in lengths {
-            if let Some(found) = found
-                && found != expected
-            {
-                return Err(BatchError::LengthMismatch { slice, expected, found });
-            }
-        }
+        crate::batch::same_lengths(expected, &lengths)?;
         let Soa3Mut { x, y, z } = normals;
         interpolate_chunk(self, [bary.x, bary.y, bary.z], [x, y, z], positions.map(|q| [q.x, q.y, q.z]));
         Ok(())
@@ -395,14 +389,7 @@ fn check_lengths(span: &Span<'_>, out: &SoaRgbMut<'_>) -> Result<(), BatchError>
         ("out.g", Some(out.g.len())),
         ("out.b", Some(out.b.len())),
     ];
-    for (slice, found) in lengths {
-        if let Some(found) = found
-            && found != expected
-        {
-            return Err(BatchError::LengthMismatch { slice, expected, found });
-        }
-    }
-    Ok(())
+    crate::batch::same_lengths(expected, &lengths)
 }
 
 /// Whether the batch loop reads positions: a point (or spot) light, or a local eye.
