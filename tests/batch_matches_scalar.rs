@@ -179,6 +179,93 @@ fn per_sample_albedo_multiplies_the_parts() {
     }
 }
 
+/// A NaN or infinite albedo gives the scalar path's class per channel (NaN where the scalar
+/// `A ⊙ part` is NaN, also where the part is 0), including where no light multiplies the
+/// albedo in the loop: no light, a light culled (a sun outside its own spot cone), the
+/// specular lobe off (`ks = 0`). Finite channels agree within the bound of `check_albedo`.
+#[test]
+fn non_finite_albedo_keeps_the_scalar_class() {
+    let mut rng = Rng(0x0a1b_ed0f);
+    let len = 45;
+    let specials = [f32::NAN, f32::INFINITY, f32::NEG_INFINITY, 0.0, 1.0, 0.5, 3e38];
+    let map = |rng: &mut Rng| {
+        [0, 1, 2].map(|_| {
+            (0..len).map(|i| if i % 3 == 0 { specials[(rng.next() * 7.0) as usize % 7] } else { rng.next() }).collect()
+        })
+    };
+    let culled = Light::directional(Vec3::Z, Rgb::WHITE).with_spot(Vec3::Z, 0.2, 1.0).unwrap();
+    let plain = Material::builder().ambient(Rgb::splat(0.1)).diffuse(Rgb::splat(0.6));
+    let scenes: [(&str, Vec<Light>, Material); 4] = [
+        ("no light", vec![], plain.specular(Rgb::splat(0.5)).shininess(50.0).build().unwrap()),
+        ("culled sun", vec![culled], plain.specular(Rgb::splat(0.5)).shininess(50.0).build().unwrap()),
+        (
+            "ks = 0",
+            vec![Light::directional(Vec3::ONE, Rgb::WHITE)],
+            plain.specular(Rgb::BLACK).shininess(50.0).build().unwrap(),
+        ),
+        (
+            "lit",
+            vec![Light::directional(Vec3::ONE, Rgb::WHITE)],
+            plain.specular(Rgb::splat(0.5)).shininess(50.0).build().unwrap(),
+        ),
+    ];
+    let mut checked = 0;
+    for (name, lights, material) in &scenes {
+        let mut c = case(&mut rng, 0, Lobe::BlinnPhong, false, 50.0, len);
+        c.lights = lights.clone();
+        c.material = *material;
+        let (ad, asp) = (map(&mut rng), map(&mut rng));
+        let scene = Lighting::new(Rgb::splat(0.2), &c.lights, c.viewer);
+        let k = Precision::F32Reference.kernel(50.0);
+        for which in [Loop::Auto, Loop::Avx2, Loop::Portable] {
+            for (d, s) in [(Some(&ad), None), (None, Some(&asp)), (Some(&ad), Some(&asp))] {
+                let (mut r, mut g, mut b) = (vec![0.0; len], vec![0.0; len], vec![0.0; len]);
+                let samples = Samples {
+                    diffuse: d.map(soa_rgb),
+                    specular: s.map(soa_rgb),
+                    ..Samples::new(soa(&c.normals)).with_positions(soa(&c.positions))
+                };
+                shade_on(which, &scene, &c.material, &k, samples, SoaRgbMut { r: &mut r, g: &mut g, b: &mut b })
+                    .unwrap();
+                let at =
+                    |v: Option<&[Vec<f32>; 3]>, i: usize| v.map_or(Rgb::WHITE, |v| Rgb::new(v[0][i], v[1][i], v[2][i]));
+                for i in 0..len {
+                    let n = Vec3::new(c.normals[0][i], c.normals[1][i], c.normals[2][i]);
+                    let p = Vec3::new(c.positions[0][i], c.positions[1][i], c.positions[2][i]);
+                    let parts = scene.shade_parts_with(&k, &c.material, p, n.normalize());
+                    // The contract's product: `∞·0` of non-NaN factors is 0 (as the scalar
+                    // path's `mul_limit`), a NaN factor gives NaN.
+                    let lim = |p: Rgb, a: Rgb| {
+                        let m =
+                            |x: f32, y: f32| if (x * y).is_nan() && !x.is_nan() && !y.is_nan() { 0.0 } else { x * y };
+                        Rgb::new(m(p.r, a.r), m(p.g, a.g), m(p.b, a.b))
+                    };
+                    let want = parts.ambient + lim(parts.diffuse, at(d, i)) + lim(parts.specular, at(s, i));
+                    let got = [r[i], g[i], b[i]];
+                    for (ch, (&x, y)) in got.iter().zip([want.r, want.g, want.b]).enumerate() {
+                        let same = if y.is_nan() {
+                            x.is_nan()
+                        } else if y.is_infinite() {
+                            x == y
+                        } else {
+                            x.is_finite() && (x - y).abs() <= 1e-5 * y.abs().max(1.0)
+                        };
+                        assert!(
+                            same,
+                            "{name}, {which:?} loop, sample {i} channel {ch}: albedo {:?} / {:?}, normal {n:?}: batch {x}, scalar {y}",
+                            at(d, i),
+                            at(s, i)
+                        );
+                        checked += usize::from(!y.is_finite());
+                    }
+                }
+            }
+        }
+    }
+    // The specials did reach the output (NaN and ∞ channels were compared).
+    assert!(checked > 100, "{checked} non-finite channels compared");
+}
+
 #[test]
 fn batch_equals_scalar_for_every_kernel_lobe_and_viewer() {
     let mut rng = Rng(0x9e37_79b9_7f4a_7c15);

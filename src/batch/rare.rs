@@ -80,6 +80,27 @@ fn put(out: &mut SoaRgbMut<'_>, i: usize, c: Rgb) {
     }
 }
 
+/// Redoes the samples where a colour of `unused` (albedo no light multiplied in the loop)
+/// is NaN: the scalar path's `A ⊙ 0` is NaN there, the loop's output is not.
+#[cold]
+#[inline(never)]
+pub(super) fn nan_albedo<K: PowerKernel>(
+    scene: &Scene<'_>,
+    kernel: &K,
+    samples: &Samples<'_>,
+    out: &mut SoaRgbMut<'_>,
+    unused: [Option<super::SoaRgb<'_>>; 2],
+) {
+    for i in 0..out.r.len() {
+        let nan = |c: Option<super::SoaRgb<'_>>| {
+            c.is_some_and(|c| get(c.r, i).is_nan() || get(c.g, i).is_nan() || get(c.b, i).is_nan())
+        };
+        if nan(unused[0]) || nan(unused[1]) {
+            put(out, i, sample(scene, kernel, samples, i));
+        }
+    }
+}
+
 /// Every sample through [`sample`]: for scenes outside the range the vector loop is proved
 /// for (see [`Scene::ordinary`]).
 #[cold]

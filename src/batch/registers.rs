@@ -21,11 +21,12 @@
 //!   `1/(kc + dist·(kl + dist·kq))`, or nothing per sample without distance terms (`1/kc`
 //!   is folded into the light's weights); a spot cone costs a dot product, a compare and its
 //!   `c^e` by [`PolyWide`] (0.63 ulp, as `powf`);
-//! - each light carries `wa`, `wd`, `ws` (see [`scene`](super::scene)); without albedo the
-//!   sum starts from the ambient term and is the output, so there is no final pass; with
-//!   albedo the diffuse and specular sums are multiplied once per sample after the light
-//!   loop (`fma(Σd, kd', amb)`, then `fma(Σs, ks', ·)`; a colour not given is an add), and
-//!   the albedo is loaded only then;
+//! - each light carries `wa`, `wd`, `ws` (see [`scene`](super::scene)); the sum starts from
+//!   the ambient term and is the output, so there is no final pass; per-sample albedo
+//!   multiplies each light's clamped `N̂·L` (and its lobe) as it is added
+//!   (`fma(wd, c·A_d, Σ)`: one set of sums, where separate diffuse and specular sums
+//!   multiplied after the loop spilled; `c·1 = c`, so a white texture gives the bits of
+//!   none), and the samples whose NaN albedo no light multiplied are redone after the loop;
 //! - the common scene (directional lights with a precomputed `H`, an infinite eye,
 //!   one-sided) runs its own copy of the loop, without the per-sample `V`, `L`, factors and
 //!   branches of the general one, whose state stayed live across the light loop and spilled;
@@ -488,9 +489,12 @@ fn block<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool, con
         }
     }
     let amb = [[isa.splat(ctx.ambient[0]); U], [isa.splat(ctx.ambient[1]); U], [isa.splat(ctx.ambient[2]); U]];
-    // Without albedo the sums start from the ambient term and are the output.
-    let mut diff = if A { [[zero; U]; 3] } else { amb };
-    let mut spec = [[zero; U]; 3];
+    // The sums start from the ambient term; with per-sample albedo each light's diffuse
+    // (specular) term is multiplied by it as it is added, so one set of sums serves both
+    // forms (two, with the albedo applied after the light loop, were 12 more live registers
+    // at U = 2 on AVX-512 and spilled inside the power kernel: 1.4–1.6× the call without
+    // albedo on the uniform scene, against 1.18–1.20× now; `examples/batch_scenes`).
+    let mut diff = amb;
     let mut lamb = [[zero; U]; 3];
     let mut extra = [None; 1];
     let count = if S { ctx.lamps.len() } else { ctx.lamps.len() + ctx.more.len() };
@@ -595,6 +599,12 @@ fn block<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool, con
                 c = isa.mul(f[u], c);
             }
             for ch in 0..3 {
+                // With albedo: c·A_d (exact for A_d = 1, so a white texture gives the bits of
+                // no texture), then the same fused add.
+                let c = match albedo.0[0] {
+                    Some(a) if A => isa.mul(c, isa.load(from(channel(a, ch), albedo.1 + u * I::W))),
+                    _ => c,
+                };
                 diff[ch][u] = isa.fmadd(isa.splat(wd[ch]), c, diff[ch][u]);
             }
             if !S && ctx.light_ambient {
@@ -615,9 +625,12 @@ fn block<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool, con
                 if per_sample_f {
                     p = isa.mul(f[u], p);
                 }
-                let acc = if A { &mut spec } else { &mut diff };
                 for ch in 0..3 {
-                    acc[ch][u] = isa.fmadd(isa.splat(ws[ch]), p, acc[ch][u]);
+                    let p = match albedo.0[1] {
+                        Some(a) if A => isa.mul(p, isa.load(from(channel(a, ch), albedo.1 + u * I::W))),
+                        _ => p,
+                    };
+                    diff[ch][u] = isa.fmadd(isa.splat(ws[ch]), p, diff[ch][u]);
                 }
             }
         }
@@ -625,27 +638,15 @@ fn block<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool, con
     let mut o = diff;
     for u in 0..U {
         for c in 0..3 {
-            if A {
-                // The albedo is loaded here, after the light loop, not with the normals: that
-                // kept 12 registers live through it and spilled the sums (`perf annotate`).
-                // A colour not given is 1: `fma(s, 1, x) = s + x`, the same bits.
-                let i = albedo.1 + u * I::W;
-                let d = match albedo.0[0] {
-                    Some(a) => isa.fmadd(diff[c][u], isa.load(from(channel(a, c), i)), amb[c][u]),
-                    None => isa.add(diff[c][u], amb[c][u]),
-                };
-                let s = match albedo.0[1] {
-                    Some(a) => isa.fmadd(spec[c][u], isa.load(from(channel(a, c), i)), d),
-                    None => isa.add(spec[c][u], d),
-                };
-                o[c][u] = if !S && ctx.light_ambient { isa.add(s, lamb[c][u]) } else { s };
-            } else if !S && ctx.light_ambient {
+            if !S && ctx.light_ambient {
                 o[c][u] = isa.add(o[c][u], lamb[c][u]);
             }
         }
         if A {
             // One test for the three channels: |r| + |g| + |b| (rounded up or down, never
             // below the largest of the three; NaN and ∞ fail it) below LARGE_OUT.
+            // (A NaN or ∞ albedo made the output NaN or ∞ through `c·A`, `p·A`, unless no
+            // light multiplied it: `run` redoes those samples after the loop.)
             let m = isa.add(isa.add(isa.abs(o[0][u]), isa.abs(o[1][u])), isa.abs(o[2][u]));
             fine[u] &= isa.bits(isa.lt(m, isa.splat(LARGE_OUT)));
         }
@@ -769,12 +770,24 @@ fn run<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool>(
         && !ctx.two_sided
         && !ctx.light_ambient
         && ctx.lamps.iter().all(|l| !l.point && (l.h.is_some() || !ctx.specular_on));
+    let mut out = out;
+    let o = SoaRgbMut { r: &mut *out.r, g: &mut *out.g, b: &mut *out.b };
     match K::SHAPE_KIND {
         // A kind-`ANY` kernel type has five shapes already: one copy each (the crate's
         // `Kernel` enum is not one: `simd::run` passes the concrete kernel, which gets both).
-        Shape::KIND_ANY => steps::<I, U, K, P, A, false>(isa, &ctx, scene, kernel, samples, out),
-        _ if simple => steps::<I, U, K, P, A, true>(isa, &ctx, scene, kernel, samples, out),
-        _ => steps::<I, U, K, P, A, false>(isa, &ctx, scene, kernel, samples, out),
+        Shape::KIND_ANY => steps::<I, U, K, P, A, false>(isa, &ctx, scene, kernel, samples, o),
+        _ if simple => steps::<I, U, K, P, A, true>(isa, &ctx, scene, kernel, samples, o),
+        _ => steps::<I, U, K, P, A, false>(isa, &ctx, scene, kernel, samples, o),
+    }
+    // The loop multiplies the albedo into each light's terms (`c·A_d`, `p·A_s`), so a NaN
+    // albedo gives a NaN output there, as on the scalar path; where no light multiplies
+    // it (no light left after preparation; the specular lobe off), the scalar path's
+    // `A ⊙ 0` is still NaN: those samples are redone (one pass over the albedo, in scenes
+    // that light nothing with it).
+    let unused =
+        [samples.diffuse.filter(|_| count == 0), samples.specular.filter(|_| count == 0 || !scene.specular_on)];
+    if A && unused.iter().any(Option::is_some) {
+        rare::nan_albedo(scene, kernel, &samples, &mut out, unused);
     }
 }
 
