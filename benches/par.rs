@@ -4,12 +4,20 @@
 //! lights and a spot, local eye), all at `Precision::Srgb8`.
 //!
 //! `cargo bench --features rayon --bench par`. Target (issue 11): ≥ 1.8× serial on 2 cores.
+//!
+//! Beside each scene, the *memory floor*: the same bytes the batch call reads and writes
+//! (three normal streams, three position streams where the scene reads positions, three
+//! output streams), moved by a loop that does no shading (`out = nx + ny + nz`, and the
+//! positions added where read), serial and split into the same chunks on the same pool. Its
+//! parallel speed-up is what the two cores' shared memory bandwidth allows a streaming
+//! call; a `par_shade` speed-up close to it is limited by memory, not by the split.
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use glam::Vec3;
-use phong::batch::{Samples, Soa3, SoaRgbMut, par_shade_at, shade_at};
+use phong::batch::{PAR_CHUNK, Samples, Soa3, SoaRgbMut, par_shade_at, shade_at};
 use phong::power::Precision;
 use phong::{Light, Lighting, Material, Rgb, Viewer};
+use rayon::prelude::*;
 use std::hint::black_box;
 use std::time::Duration;
 
@@ -44,16 +52,16 @@ fn bench(c: &mut Criterion) {
     five.push(attenuated(Vec3::new(0.0, 0.0, 3.0)).with_spot(Vec3::NEG_Z, 0.6, 8.0).unwrap());
     let eye = Viewer::Local(Vec3::new(0.0, 0.0, 4.0));
     let scenes = [
-        ("sun, infinite eye", Lighting::new(Rgb::splat(0.1), &sun, Viewer::Infinite(Vec3::Z))),
-        ("point light, local eye", Lighting::new(Rgb::splat(0.1), &point, eye)),
-        ("4 points + spot, local eye", Lighting::new(Rgb::splat(0.1), &five, eye)),
+        ("sun, infinite eye", Lighting::new(Rgb::splat(0.1), &sun, Viewer::Infinite(Vec3::Z)), false),
+        ("point light, local eye", Lighting::new(Rgb::splat(0.1), &point, eye), true),
+        ("4 points + spot, local eye", Lighting::new(Rgb::splat(0.1), &five, eye), true),
     ];
     let normals = Soa3 { x: &n[0], y: &n[1], z: &n[2] };
     let positions = Soa3 { x: &p[0], y: &p[1], z: &p[2] };
     let samples = Samples::new(normals).with_positions(positions);
     let mut out = [vec![0.0; COUNT], vec![0.0; COUNT], vec![0.0; COUNT]];
     println!("rayon threads: {}", rayon::current_num_threads());
-    for (name, scene) in &scenes {
+    for (name, scene, reads_positions) in &scenes {
         let mut g = c.benchmark_group(format!("par/2^20/{name}"));
         g.throughput(Throughput::Elements(COUNT as u64));
         g.warm_up_time(Duration::from_millis(500)).measurement_time(Duration::from_secs(3)).sample_size(20);
@@ -69,7 +77,51 @@ fn bench(c: &mut Criterion) {
                 par_shade_at(scene, &m, Precision::Srgb8, black_box(samples), SoaRgbMut { r, g, b }).unwrap();
             })
         });
+        let pos = reads_positions.then_some(positions);
+        g.bench_function("memory floor, serial", |b| {
+            b.iter(|| {
+                let [r, g, b] = &mut out;
+                stream(black_box(normals), pos, r, g, b);
+            })
+        });
+        g.bench_function("memory floor, parallel", |b| {
+            b.iter(|| {
+                let [r, g, b] = &mut out;
+                // The chunks `par_shade` cuts (four per thread, whole multiples of PAR_CHUNK).
+                let pieces = 4 * rayon::current_num_threads();
+                let chunk = COUNT.div_ceil(pieces).next_multiple_of(PAR_CHUNK).max(PAR_CHUNK);
+                (r.par_chunks_mut(chunk), g.par_chunks_mut(chunk), b.par_chunks_mut(chunk))
+                    .into_par_iter()
+                    .enumerate()
+                    .for_each(|(i, (r, g, b))| {
+                        let at = i * chunk..i * chunk + r.len();
+                        let n = black_box(normals);
+                        let n = Soa3 { x: &n.x[at.clone()], y: &n.y[at.clone()], z: &n.z[at.clone()] };
+                        let p = pos.map(|p| Soa3 { x: &p.x[at.clone()], y: &p.y[at.clone()], z: &p.z[at.clone()] });
+                        stream(n, p, r, g, b);
+                    });
+            })
+        });
         g.finish();
+    }
+}
+
+/// The memory floor's loop: reads every stream the batch call reads, writes the three it
+/// writes, and does no shading.
+fn stream(n: Soa3<'_>, p: Option<Soa3<'_>>, r: &mut [f32], g: &mut [f32], b: &mut [f32]) {
+    let s = n.x.iter().zip(n.y).zip(n.z).map(|((x, y), z)| x + y + z);
+    match p {
+        None => {
+            for (((r, g), b), s) in r.iter_mut().zip(g.iter_mut()).zip(b.iter_mut()).zip(s) {
+                (*r, *g, *b) = (s, s, s);
+            }
+        }
+        Some(p) => {
+            let q = p.x.iter().zip(p.y).zip(p.z).map(|((x, y), z)| x + y + z);
+            for ((((r, g), b), s), q) in r.iter_mut().zip(g.iter_mut()).zip(b.iter_mut()).zip(s).zip(q) {
+                (*r, *g, *b) = (s + q, s, q);
+            }
+        }
     }
 }
 
