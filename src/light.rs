@@ -527,6 +527,26 @@ impl Light {
         };
         Incident { to_light, distance, factor }
     }
+
+    /// `L` at `position`: [`incident`](Light::incident)'s `to_light` alone (the same bits),
+    /// without the distance's attenuation and the spot cone.
+    #[inline(always)]
+    pub(crate) fn direction_at(&self, position: Vec3) -> Vec3 {
+        match &self.source {
+            Source::Directional { to_light } => *to_light,
+            // Field by field, as in `incident`.
+            Source::Point { position: at } => length_and_unit_between(Vec3::new(at.x, at.y, at.z), position).1,
+        }
+    }
+
+    /// Whether [`incident`](Light::incident)'s factor is exactly 1 at every point: no spot
+    /// cone, and a directional light (attenuation ignored) or no distance terms with
+    /// `kc = 1` ([`Attenuation::factor`] returns 1 then, without a division).
+    pub(crate) fn has_unit_factor(&self) -> bool {
+        let a = self.attenuation;
+        let unattenuated = (a.linear.to_bits() | a.quadratic.to_bits()) << 1 == 0 && a.constant == 1.0;
+        self.spot.is_none() && (matches!(self.source, Source::Directional { .. }) || unattenuated)
+    }
 }
 
 // Hand-worked cases.

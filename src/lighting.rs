@@ -3,7 +3,7 @@
 use super::direction::unit_or_zero;
 use super::light::Light;
 use super::material::Material;
-use super::real::{Real, Vec3};
+use super::real::{Lanes, Real, Vec3};
 use super::reflection::{blinn_phong_lit, phong_lit};
 use super::rgb::Rgb;
 use super::viewer::Viewer;
@@ -66,6 +66,10 @@ pub struct Lighting<'a> {
     /// Some light has a non-black ambient colour (NaN counts): only then does the loop
     /// sum `att·spot·Iaᵢ`. Computed once in [`Lighting::new`].
     light_ambient: bool,
+    /// Every light's factor (attenuation × spot) is exactly 1 everywhere: no spot cone,
+    /// and directional or `kl = kq = 0`, `kc = 1` ([`Light::has_unit_factor`]). Then the
+    /// loop skips the factor. Computed once in [`Lighting::new`].
+    unit_factors: bool,
 }
 
 impl<'a> Lighting<'a> {
@@ -83,7 +87,16 @@ impl<'a> Lighting<'a> {
     #[must_use]
     pub fn new(ambient: Rgb, lights: &'a [Light], viewer: Viewer) -> Lighting<'a> {
         let light_ambient = lights.iter().any(|l| l.ambient != Rgb::BLACK);
-        Lighting { ambient, lights, viewer: viewer.normalized(), two_sided: false, back: None, light_ambient }
+        let unit_factors = lights.iter().all(Light::has_unit_factor);
+        Lighting {
+            ambient,
+            lights,
+            viewer: viewer.normalized(),
+            two_sided: false,
+            back: None,
+            light_ambient,
+            unit_factors,
+        }
     }
 
     /// The same scene with two-sided lighting on or off (OpenGL's
@@ -266,10 +279,23 @@ impl<'a> Lighting<'a> {
     /// assert_eq!(scene.shade(&m, Vec3::ZERO, Vec3::new(0.0, 0.0, 3.0)), c);
     /// # Ok::<(), phong::MaterialError>(())
     /// ```
-    #[inline]
+    // Always inlined: called out of line, its `Vec3` arguments and `Rgb` result go through
+    // memory (the caller stores the normal as 8 + 4 bytes, `shade` loads it as 4 + 8: a
+    // store-forwarding stall at the head of every sample's chain) and the per-scene tests
+    // are not hoisted out of the caller's loop. Left as a hint, the compiler inlined it in
+    // one caller (`benches/terms.rs`) and not in another (`examples/tradeoff.rs`'s scalar
+    // loop, 1.5× slower there: issue 11).
+    #[inline(always)]
     #[must_use]
     pub fn shade(&self, material: &Material, position: Vec3, normal: Vec3) -> Rgb {
-        self.shade_parts(material, position, normal).total()
+        let sums = self.sums(material, position, normal, own_lobe);
+        // `shade_parts(..).total()`, with one NaN test on the total in place of the nine
+        // products': a NaN product makes its channel of the total NaN, so a total whose
+        // channel sum is not NaN had none, and the plain products are the limit products
+        // (`sum_lights`). A NaN from elsewhere (∞ − ∞ across channels, a NaN emission)
+        // only takes the cold path, which gives the same bits.
+        let total = sums.plain_total(self.ambient);
+        if total.element_sum().is_nan() { sums.limit_parts(self.ambient).total() } else { rgb(total) }
     }
 
     /// [`shade`](Lighting::shade), with the emission+ambient, diffuse and specular sums
@@ -290,10 +316,7 @@ impl<'a> Lighting<'a> {
     #[inline]
     #[must_use]
     pub fn shade_parts(&self, material: &Material, position: Vec3, normal: Vec3) -> ShadeParts {
-        self.sum_lights(material, position, normal, |m, n, l, v, n_dot_l| match m.lobe {
-            Lobe::BlinnPhong => blinn_phong_lit(n, l, v, m.shininess),
-            Lobe::Phong => phong_lit(n, l, v, n_dot_l, m.shininess),
-        })
+        self.sum_lights(material, position, normal, own_lobe)
     }
 
     /// The sum over lights of [`shade_parts`](Lighting::shade_parts), with the specular
@@ -305,6 +328,30 @@ impl<'a> Lighting<'a> {
     pub(crate) fn sum_lights<F>(&self, material: &Material, position: Vec3, normal: Vec3, lobe: F) -> ShadeParts
     where
         F: Fn(&Material, Vec3, Vec3, Vec3, Real) -> Real,
+    {
+        let sums = self.sums(material, position, normal, lobe);
+        // `sum.mul_limit(k)` (∞·0 → 0) for the three sums: the plain products, unless one
+        // of them is NaN (then their sum is NaN too, one test for all nine, summed as a
+        // tree so that the test is resolved soon after the products), where the
+        // products are taken again with the limit. Bit for bit `mul_limit`, which differs
+        // from the plain product only where that product is NaN.
+        let plain = sums.plain_parts(self.ambient);
+        let (a, d, s) = (rgb(sums.products[0]), plain.diffuse, plain.specular);
+        if (((a.r + a.g) + (a.b + d.r)) + ((d.g + d.b) + (s.r + s.g)) + s.b).is_nan() {
+            sums.limit_parts(self.ambient)
+        } else {
+            plain
+        }
+    }
+
+    /// The sums over lights before the material's colours are applied: what
+    /// [`sum_lights`](Lighting::sum_lights) and [`shade`](Lighting::shade) finish, each with
+    /// its own NaN test. The material and normal are the side's (two-sided lighting).
+    #[inline(always)]
+    fn sums<'m, F>(&self, material: &'m Material, position: Vec3, normal: Vec3, lobe: F) -> Sums<'m>
+    where
+        F: Fn(&Material, Vec3, Vec3, Vec3, Real) -> Real,
+        'a: 'm,
     {
         // One normal policy with the batch path: the normal is normalised here (any
         // length; zero stays zero, so a zero normal is unlit; NaN stays NaN). What it
@@ -318,6 +365,76 @@ impl<'a> Lighting<'a> {
         };
         // `v != 0` is also true for a NaN `v`, so NaN still reaches the result.
         let specular_on = material.specular != Rgb::BLACK && v != Vec3::ZERO;
+        let (diffuse, specular) = if self.unit_factors {
+            self.sum_unit_factors(material, position, normal, v, specular_on, &lobe)
+        } else {
+            let (d, s) = self.sum_any_factors(material, position, normal, v, specular_on, &lobe);
+            (lanes(d), lanes(s))
+        };
+        // The lights' own ambient terms, in a loop of their own so that the common scene
+        // (one-colour lights, ambient black) carries no extra sum through the loop above.
+        let light_ambient = if self.light_ambient {
+            lanes(self.light_ambient_sum(position.x, position.y, position.z))
+        } else {
+            Lanes::ZERO
+        };
+        let products = [
+            light_ambient * lanes(material.ambient),
+            diffuse * lanes(material.diffuse),
+            specular * lanes(material.specular),
+        ];
+        Sums { material, light_ambient, diffuse, specular, products }
+    }
+
+    /// The diffuse and specular sums of [`sum_lights`](Lighting::sum_lights) when every
+    /// light's factor is exactly 1 (no spot cone, and directional or unattenuated:
+    /// `kl = kq = 0`, `kc = 1`), OpenGL's default and the common scene: no attenuation,
+    /// no `f = 0` or `f = ∞` test per light, and `1·x = x` exactly, so the bits are those
+    /// of [`sum_any_factors`](Lighting::sum_any_factors).
+    #[inline(always)]
+    fn sum_unit_factors<F>(
+        &self,
+        material: &Material,
+        position: Vec3,
+        normal: Vec3,
+        v: Vec3,
+        specular_on: bool,
+        lobe: &F,
+    ) -> (Lanes, Lanes)
+    where
+        F: Fn(&Material, Vec3, Vec3, Vec3, Real) -> Real,
+    {
+        let mut diffuse = Lanes::ZERO;
+        let mut specular = Lanes::ZERO;
+        for light in self.lights {
+            let l = light.direction_at(position);
+            let n_dot_l = normal.dot(l);
+            // The gate, as in `sum_any_factors` (f = 1 is never 0).
+            if n_dot_l <= 0.0 {
+                continue;
+            }
+            let lobe = if specular_on { lobe(material, normal, l, v, n_dot_l) } else { 0.0 };
+            diffuse += lanes(light.diffuse) * n_dot_l.clamp(0.0, 1.0);
+            specular += lanes(light.specular) * lobe;
+        }
+        (diffuse, specular)
+    }
+
+    /// The diffuse and specular sums of [`sum_lights`](Lighting::sum_lights), any factor
+    /// (attenuation × spot, `0`, `∞` or NaN included).
+    #[inline(always)]
+    fn sum_any_factors<F>(
+        &self,
+        material: &Material,
+        position: Vec3,
+        normal: Vec3,
+        v: Vec3,
+        specular_on: bool,
+        lobe: &F,
+    ) -> (Rgb, Rgb)
+    where
+        F: Fn(&Material, Vec3, Vec3, Vec3, Real) -> Real,
+    {
         let mut diffuse = Rgb::BLACK;
         let mut specular = Rgb::BLACK;
         for light in self.lights {
@@ -342,22 +459,7 @@ impl<'a> Lighting<'a> {
                 specular += s;
             }
         }
-        // The lights' own ambient terms, in a loop of their own so that the common scene
-        // (one-colour lights, ambient black) carries no extra sum through the loop above.
-        let light_ambient =
-            if self.light_ambient { self.light_ambient_sum(position.x, position.y, position.z) } else { Rgb::BLACK };
-        // `sum.mul_limit(k)` (∞·0 → 0) for the three sums: the plain products, unless one
-        // of them is NaN (then their sum is NaN too, one test for all nine, summed as a
-        // tree so that the test is resolved soon after the products), where the
-        // products are taken again with the limit. Bit for bit `mul_limit`, which differs
-        // from the plain product only where that product is NaN.
-        let (a, d, s) = (light_ambient * material.ambient, diffuse * material.diffuse, specular * material.specular);
-        let (a, d, s) = if (((a.r + a.g) + (a.b + d.r)) + ((d.g + d.b) + (s.r + s.g)) + s.b).is_nan() {
-            limit_products(material, light_ambient, diffuse, specular)
-        } else {
-            (a, d, s)
-        };
-        ShadeParts { ambient: material.emission + (self.ambient * material.ambient + a), diffuse: d, specular: s }
+        (diffuse, specular)
     }
 
     /// `Σᵢ fᵢ·Iaᵢ` over the lights that reach `position` (factor ≠ 0, direction defined):
@@ -379,11 +481,94 @@ impl<'a> Lighting<'a> {
     }
 }
 
+/// A colour as three lanes of a vector: glam's `Vec3A` is one SIMD register (for `f32`
+/// on SSE2 and NEON), so the sums and products below are one instruction each, where
+/// `Rgb`'s three fields compiled to a pair, a single and shuffles between them (perf,
+/// `benches/terms.rs`). Lane-wise IEEE arithmetic: the same bits as `Rgb`'s.
+#[inline(always)]
+fn lanes(c: Rgb) -> Lanes {
+    Lanes::new(c.r, c.g, c.b)
+}
+
+/// The colour in the lanes of [`lanes`].
+#[inline(always)]
+fn rgb(v: Lanes) -> Rgb {
+    Rgb::new(v.x, v.y, v.z)
+}
+
+/// The material's own lobe, `lobe(N, L, V)` ([`Lobe`]), for [`Lighting::sum_lights`].
+#[inline(always)]
+fn own_lobe(m: &Material, n: Vec3, l: Vec3, v: Vec3, n_dot_l: Real) -> Real {
+    match m.lobe {
+        Lobe::BlinnPhong => blinn_phong_lit(n, l, v, m.shininess),
+        Lobe::Phong => phong_lit(n, l, v, n_dot_l, m.shininess),
+    }
+}
+
+/// The sums over lights at a point, with the material of the side lit and the plain
+/// products `Σ fᵢ·Iaᵢ ⊙ ka`, `Σ … ⊙ kd`, `Σ … ⊙ ks`.
+#[derive(Clone, Copy)]
+struct Sums<'m> {
+    material: &'m Material,
+    light_ambient: Lanes,
+    diffuse: Lanes,
+    specular: Lanes,
+    /// The three sums times `ka`, `kd`, `ks`, plain (`∞·0` is NaN here).
+    products: [Lanes; 3],
+}
+
+impl Sums<'_> {
+    /// The parts from the plain products: right unless a product is NaN.
+    #[inline(always)]
+    fn plain_parts(&self, ambient: Rgb) -> ShadeParts {
+        let m = self.material;
+        let [a, d, s] = self.products;
+        ShadeParts {
+            ambient: rgb(lanes(m.emission) + (lanes(ambient) * lanes(m.ambient) + a)),
+            diffuse: rgb(d),
+            specular: rgb(s),
+        }
+    }
+
+    /// `plain_parts(ambient).total()`, the same operations in the same order.
+    #[inline(always)]
+    fn plain_total(&self, ambient: Rgb) -> Lanes {
+        let m = self.material;
+        let [a, d, s] = self.products;
+        lanes(m.emission) + (lanes(ambient) * lanes(m.ambient) + a) + d + s
+    }
+
+    /// The parts with `∞·0 → 0` in the products ([`Rgb::mul_limit`]): the rare case.
+    #[inline(always)]
+    fn limit_parts(&self, ambient: Rgb) -> ShadeParts {
+        let m = self.material;
+        let (l, d, s) = (self.light_ambient, self.diffuse, self.specular);
+        let (a, d, s) = limit_products(m, l.x, l.y, l.z, d.x, d.y, d.z, s.x, s.y, s.z);
+        ShadeParts { ambient: m.emission + (ambient * m.ambient + a), diffuse: d, specular: s }
+    }
+}
+
 /// The three sums times the material's `ka`, `kd`, `ks` with ∞·0 → 0 ([`Rgb::mul_limit`]):
 /// the rare case of [`Lighting::sum_lights`], where a plain product came out NaN.
+///
+/// Takes the nine components: `Rgb` arguments were passed through memory, so the hot
+/// path stored all nine sums on every call, also where this is never called.
 #[cold]
 #[inline(never)]
-fn limit_products(material: &Material, ambient: Rgb, diffuse: Rgb, specular: Rgb) -> (Rgb, Rgb, Rgb) {
+#[allow(clippy::too_many_arguments, reason = "components, not Rgb values: see the doc comment")]
+fn limit_products(
+    material: &Material,
+    ar: Real,
+    ag: Real,
+    ab: Real,
+    dr: Real,
+    dg: Real,
+    db: Real,
+    sr: Real,
+    sg: Real,
+    sb: Real,
+) -> (Rgb, Rgb, Rgb) {
+    let (ambient, diffuse, specular) = (Rgb::new(ar, ag, ab), Rgb::new(dr, dg, db), Rgb::new(sr, sg, sb));
     (ambient.mul_limit(material.ambient), diffuse.mul_limit(material.diffuse), specular.mul_limit(material.specular))
 }
 

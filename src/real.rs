@@ -10,3 +10,6 @@ pub(crate) type Real = f32;
 pub(crate) type Vec3 = glam::Vec3;
 /// Mathematical constants of this precision.
 pub(crate) use core::f32::consts;
+/// Three lanes in one SIMD register where glam has one (`Vec3A`: SSE2, NEON, WASM simd128),
+/// for sums of colours (`lighting.rs`).
+pub(crate) type Lanes = glam::Vec3A;

@@ -8,3 +8,5 @@ pub(crate) type Real = f64;
 pub(crate) type Vec3 = glam::DVec3;
 /// Mathematical constants of this precision.
 pub(crate) use core::f64::consts;
+/// Three lanes for sums of colours (`lighting.rs`); glam has no SIMD `f64` vector.
+pub(crate) type Lanes = glam::DVec3;
