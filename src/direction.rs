@@ -6,7 +6,7 @@
 //! divided by its largest component, which is exact in direction, so any finite non-zero
 //! vector gets its true direction. A zero vector gives zero (no direction), NaN gives NaN.
 
-use super::real::{Real, Vec3};
+use super::real::{Lanes, Real, Vec3};
 use crate::math;
 
 /// Below this, `‖v‖²` may have lost bits to underflow: take the scaled path.
@@ -25,10 +25,18 @@ pub(crate) fn length_and_unit(v: Vec3) -> (Real, Vec3) {
     let len2 = v.length_squared();
     if (TINY..Real::INFINITY).contains(&len2) {
         let len = math::sqrt(len2);
-        (len, v / len)
+        (len, divided(v, len))
     } else {
         length_and_unit_scaled(v.x, v.y, v.z)
     }
+}
+
+/// `v / len`, as one division of three lanes (`Vec3A`, one SSE register for `f32`) where
+/// `Vec3`'s is a scalar and a two-lane division: one divider operation fewer per unit
+/// vector, of the three or four each `shade` sample needs. Lane-wise IEEE: the same bits.
+#[inline(always)]
+fn divided(v: Vec3, len: Real) -> Vec3 {
+    Vec3::from(Lanes::from(v) / len)
 }
 
 /// `v / ‖v‖`, or zero for the zero vector; NaN in, NaN out.
@@ -52,7 +60,7 @@ pub(crate) fn length_and_unit_between(to: Vec3, from: Vec3) -> (Real, Vec3) {
     if (TINY..Real::INFINITY).contains(&len2) {
         // The common case: one range check, as in `length_and_unit`.
         let len = math::sqrt(len2);
-        (len, d / len)
+        (len, divided(d, len))
     } else {
         length_and_unit_between_rare(to.x, to.y, to.z, from.x, from.y, from.z)
     }

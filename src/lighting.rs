@@ -290,12 +290,13 @@ impl<'a> Lighting<'a> {
     pub fn shade(&self, material: &Material, position: Vec3, normal: Vec3) -> Rgb {
         let sums = self.sums(material, position, normal, own_lobe);
         // `shade_parts(..).total()`, with one NaN test on the total in place of the nine
-        // products': a NaN product makes its channel of the total NaN, so a total whose
-        // channel sum is not NaN had none, and the plain products are the limit products
-        // (`sum_lights`). A NaN from elsewhere (∞ − ∞ across channels, a NaN emission)
-        // only takes the cold path, which gives the same bits.
+        // products': a NaN product makes its channel of the total NaN, so a total without
+        // a NaN channel had none, and the plain products are the limit products
+        // (`sum_lights`). A NaN from elsewhere (∞ − ∞ within a channel, a NaN emission)
+        // only takes the cold path, which gives the same bits. One lane-wise compare and
+        // mask (`Vec3A::is_nan`), not a sum of the channels.
         let total = sums.plain_total(self.ambient);
-        if total.element_sum().is_nan() { sums.limit_parts(self.ambient).total() } else { rgb(total) }
+        if total.is_nan() { sums.limit_parts(self.ambient).total() } else { rgb(total) }
     }
 
     /// [`shade`](Lighting::shade), with the emission+ambient, diffuse and specular sums
@@ -364,7 +365,9 @@ impl<'a> Lighting<'a> {
             (material, normal)
         };
         // `v != 0` is also true for a NaN `v`, so NaN still reaches the result.
-        let specular_on = material.specular != Rgb::BLACK && v != Vec3::ZERO;
+        // `ks ≠ 0` as one integer test: a channel is ±0 exactly when its bits, sign
+        // shifted out, are zero (NaN has bits left, and `NaN ≠ 0` too).
+        let specular_on = not_black(material.specular) && v != Vec3::ZERO;
         let (diffuse, specular) = if self.unit_factors {
             self.sum_unit_factors(material, position, normal, v, specular_on, &lobe)
         } else {
@@ -494,6 +497,13 @@ fn lanes(c: Rgb) -> Lanes {
 #[inline(always)]
 fn rgb(v: Lanes) -> Rgb {
     Rgb::new(v.x, v.y, v.z)
+}
+
+/// `c != Rgb::BLACK`, by the bits: `(r | g | b) << 1 != 0` (a channel is ±0 exactly when
+/// its bits without the sign are zero; NaN and every other value have bits left).
+#[inline(always)]
+fn not_black(c: Rgb) -> bool {
+    (c.r.to_bits() | c.g.to_bits() | c.b.to_bits()) << 1 != 0
 }
 
 /// The material's own lobe, `lobe(N, L, V)` ([`Lobe`]), for [`Lighting::sum_lights`].
