@@ -7,7 +7,8 @@
 //! Run: `cargo bench --bench terms`. Before the criterion groups, an interleaved table
 //! prints `shade` / naive ratios measured in one run (rounds alternate the variants, the
 //! minimum and median per variant are kept): `cargo bench --bench terms -- --ratios-only`
-//! prints the table alone.
+//! prints the table alone, and `TERMS_ONLY=points/phong/1` (a prefix of `scene/lobe/lights`)
+//! its rows of that prefix alone.
 //!
 //! **The loop is a renderer's.** Every variant runs the same [`pixels`] loop: read `N` and
 //! `P` from their buffers, shade, store the colour in an output buffer, as a deferred
@@ -314,7 +315,10 @@ fn ratios() {
         "{:<7} {:<12} {:>6} {:>16} {:>16} {:>16} {:>8} {:>8}",
         "scene", "lobe", "lights", "naive", "naive+N", "shade", "/naive+N", "/naive"
     );
-    for s in &scenes {
+    // `TERMS_ONLY=points/phong/1` (a prefix of `scene/lobe/lights`) times those rows alone,
+    // e.g. to profile one of them.
+    let only = std::env::var("TERMS_ONLY").unwrap_or_default();
+    for s in scenes.iter().filter(|s| format!("{}/{}/{}", s.name, s.lobe_name(), s.lights.len()).starts_with(&only)) {
         s.check();
         let scene = Lighting::new(s.ambient, &s.lights, s.viewer);
         let len = s.ns.len();
