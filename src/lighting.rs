@@ -1,6 +1,6 @@
 //! The model: ambient light, the lights and the viewer, and the sum over lights.
 
-use super::direction::unit_or_zero;
+use super::direction::{length_and_unit_between, unit_or_zero};
 use super::light::Light;
 use super::material::Material;
 use super::real::{Lanes, Real, Vec3};
@@ -70,6 +70,9 @@ pub struct Lighting<'a> {
     /// and directional or `kl = kq = 0`, `kc = 1` ([`Light::has_unit_factor`]). Then the
     /// loop skips the factor. Computed once in [`Lighting::new`].
     unit_factors: bool,
+    /// An `Infinite` viewer's (normalised) direction is not zero (NaN counts): `V` is
+    /// defined everywhere. Computed once in [`Lighting::new`]; unused for a local viewer.
+    infinite_v_defined: bool,
 }
 
 impl<'a> Lighting<'a> {
@@ -88,14 +91,17 @@ impl<'a> Lighting<'a> {
     pub fn new(ambient: Rgb, lights: &'a [Light], viewer: Viewer) -> Lighting<'a> {
         let light_ambient = lights.iter().any(|l| l.ambient != Rgb::BLACK);
         let unit_factors = lights.iter().all(Light::has_unit_factor);
+        let viewer = viewer.normalized();
+        let infinite_v_defined = matches!(viewer, Viewer::Infinite(d) if d != Vec3::ZERO);
         Lighting {
             ambient,
             lights,
-            viewer: viewer.normalized(),
+            viewer,
             two_sided: false,
             back: None,
             light_ambient,
             unit_factors,
+            infinite_v_defined,
         }
     }
 
@@ -358,16 +364,27 @@ impl<'a> Lighting<'a> {
         // length; zero stays zero, so a zero normal is unlit; NaN stays NaN). What it
         // costs: the naive+N column of benches/terms.rs.
         let normal = unit_or_zero(normal);
-        let v = self.viewer.direction_if_normalized(position);
+        // `V` (`Viewer::direction_if_normalized`) and whether it is defined, `V ≠ 0` (also
+        // true for a NaN `V`, so NaN still reaches the result), without a three-lane
+        // test per sample: an infinite viewer's was tested once in `new`; for a local one
+        // `‖eye − p‖ ≠ 0` exactly when `V ≠ 0` (the common path gives a unit `V` and a
+        // length ≥ √TINY, the rare one `(0, 0)` for equal points and NaN in both for NaN
+        // or infinite inputs).
+        let (v, v_defined) = match self.viewer {
+            Viewer::Infinite(d) => (d, self.infinite_v_defined),
+            Viewer::Local(eye) => {
+                let (len, v) = length_and_unit_between(eye, position);
+                (v, len != 0.0)
+            }
+        };
         let (material, normal) = if self.two_sided && normal.dot(v) < 0.0 {
             (self.back.unwrap_or(material), -normal)
         } else {
             (material, normal)
         };
-        // `v != 0` is also true for a NaN `v`, so NaN still reaches the result.
         // `ks ≠ 0` as one integer test: a channel is ±0 exactly when its bits, sign
         // shifted out, are zero (NaN has bits left, and `NaN ≠ 0` too).
-        let specular_on = not_black(material.specular) && v != Vec3::ZERO;
+        let specular_on = not_black(material.specular) && v_defined;
         let (diffuse, specular) = if self.unit_factors {
             self.sum_unit_factors(material, position, normal, v, specular_on, &lobe)
         } else {
@@ -873,6 +890,29 @@ mod tests {
             .build()
             .unwrap();
         assert_eq!(s.shade(&m, Vec3::ZERO, Vec3::Z), Rgb::BLACK);
+    }
+
+    #[test]
+    fn no_highlight_from_a_zero_infinite_viewer() {
+        // `Viewer::Infinite(0)` has no direction: no highlight, as for a local eye at the
+        // point. With n = 0 an evaluated lobe would be 1 (so this fails if the lobe runs).
+        let lights = [Light::directional(Vec3::Z, Rgb::WHITE)];
+        let m = Material::builder()
+            .ambient(Rgb::BLACK)
+            .diffuse(Rgb::BLACK)
+            .specular(Rgb::WHITE)
+            .shininess(0.0)
+            .build()
+            .unwrap();
+        let zero = Lighting::new(Rgb::BLACK, &lights, Viewer::Infinite(Vec3::ZERO));
+        assert_eq!(zero.shade(&m, Vec3::ZERO, Vec3::Z), Rgb::BLACK);
+        assert_eq!(zero.shade_parts(&m, Vec3::ZERO, Vec3::Z).specular, Rgb::BLACK);
+        // A NaN direction is "defined" (NaN ≠ 0): it reaches the result.
+        let nan = Lighting::new(Rgb::BLACK, &lights, Viewer::Infinite(Vec3::splat(Real::NAN)));
+        assert!(nan.shade(&m, Vec3::ZERO, Vec3::Z).r.is_nan());
+        // Lit from +z with the eye on +z: the lobe is 1.
+        let eye = Lighting::new(Rgb::BLACK, &lights, Viewer::Infinite(Vec3::Z));
+        assert_eq!(eye.shade(&m, Vec3::ZERO, Vec3::Z), Rgb::WHITE);
     }
 
     #[test]
