@@ -74,6 +74,11 @@ pub(super) trait Isa: Copy {
     fn bits(self, m: Self::M) -> u32;
     /// `a` where `m`, else 0.
     fn keep(self, m: Self::M, a: Self::F) -> Self::F;
+    /// `a·b` where `m`, else 0 (`keep(m, mul(a, b))`; one zero-masked product on AVX-512).
+    #[inline(always)]
+    fn mul_keep(self, m: Self::M, a: Self::F, b: Self::F) -> Self::F {
+        self.keep(m, self.mul(a, b))
+    }
     /// The two halves widened to f64 (low lanes first).
     fn widen(self, a: Self::F) -> [Self::D; 2];
     /// The inverse of `widen`, rounding each lane to f32 once.
@@ -95,6 +100,12 @@ pub(super) trait Isa: Copy {
     fn shl23(self, a: Self::I) -> Self::I;
     /// `a as f32` (exact for `|a| ≤ 2²⁴`).
     fn to_f32(self, a: Self::I) -> Self::F;
+    /// Signed `max(a, b)`.
+    fn max_i(self, a: Self::I, b: Self::I) -> Self::I;
+    /// Signed `min(a, b)`.
+    fn min_i(self, a: Self::I, b: Self::I) -> Self::I;
+    /// `a & b`.
+    fn and_i(self, a: Self::I, b: Self::I) -> Self::I;
 }
 
 /// Lanes of the portable "instruction set".
@@ -346,6 +357,30 @@ impl<const FMA: bool> Isa for Portable<FMA> {
         let mut r = [0.0; PW];
         for i in 0..PW {
             r[i] = a[i] as f32;
+        }
+        r
+    }
+    #[inline(always)]
+    fn max_i(self, a: [i32; PW], b: [i32; PW]) -> [i32; PW] {
+        let mut r = [0; PW];
+        for i in 0..PW {
+            r[i] = a[i].max(b[i]);
+        }
+        r
+    }
+    #[inline(always)]
+    fn min_i(self, a: [i32; PW], b: [i32; PW]) -> [i32; PW] {
+        let mut r = [0; PW];
+        for i in 0..PW {
+            r[i] = a[i].min(b[i]);
+        }
+        r
+    }
+    #[inline(always)]
+    fn and_i(self, a: [i32; PW], b: [i32; PW]) -> [i32; PW] {
+        let mut r = [0; PW];
+        for i in 0..PW {
+            r[i] = a[i] & b[i];
         }
         r
     }

@@ -64,7 +64,10 @@ use super::rare;
 use super::scene::{BIG, PREPARED, Prepared, Scene, TINY, Weights, prepare};
 use super::{Samples, Soa3, SoaRgb, SoaRgbMut};
 use crate::Viewer;
-use crate::power::poly::{EXP2_FAST, EXP2_FINE, FRAC_1_SQRT_2_BITS, LOG2_FAST, LOG2_FINE, LOG2_ZERO, MAGIC};
+use crate::power::poly::{
+    EXP2_FAST, EXP2_FINE, FRAC_1_SQRT_2_BITS, LOG2_FAST, LOG2_FINE, LOG2_ZERO, MAGIC, MANTISSA_BITS, ONE_BITS,
+    SCALE_BIAS,
+};
 use crate::power::{PolyWide, PowerKernel, Shape};
 
 /// The largest number of samples per iteration (`W·U`), for the tail's buffers.
@@ -342,36 +345,36 @@ fn horner<I: Isa, const N: usize>(isa: I, c: &[f32; N], t: I::F) -> I::F {
 
 /// [`PolyFast`](crate::power::PolyFast) / [`PolyFine`](crate::power::PolyFine)'s
 /// `clamp(x, 0, 1)^n = exp2(n·log2 x)` in registers, the same operations in the same order
-/// as their `pow_block` (see `src/power/poly.rs` for the reduction), so the same bits for
-/// every finite `x` (`tests/batch_register_kernels.rs` checks it on every loop):
-/// `log2` from the bit split `x = 2^e·(1 + u)` and a degree-`L` polynomial, `exp2` from
-/// `2^k` built in the exponent field and a degree-`E` polynomial; about 30 operations per
-/// register for [`PolyFast`](crate::power::PolyFast), 34 for
-/// [`PolyFine`](crate::power::PolyFine), integer ones included.
-///
-/// `max`/`min` clamp where the kernels call `f32::clamp`: they differ only for NaN (not on
-/// this path) and in the sign of a zero, which `x > 0` and `2^(±0)` do not see.
+/// as their `pow_block` (see `src/power/poly.rs`, `pow_f32`, for the reduction and why each
+/// step may be left out), so the same bits for every finite `x`
+/// (`tests/batch_register_kernels.rs` checks it on every loop): the clamp on the bits as
+/// integers, `log2` from the bit split `x = 2^e·(1 + u)` and a degree-`L` polynomial, `exp2`
+/// from `2^k` built in the exponent field and a degree-`E` polynomial, the flush below
+/// `2⁻¹²⁶` as a zeroing mask. About 26 operations per register for
+/// [`PolyFast`](crate::power::PolyFast) (7 of them integer), 29 for
+/// [`PolyFine`](crate::power::PolyFine); for `n < 1` two more (the test for `x = 0`).
 #[inline(always)]
 fn poly<I: Isa, const L: usize, const E: usize>(isa: I, n: f32, lp: &[f32; L], ep: &[f32; E], x: I::F) -> I::F {
-    let zero = isa.splat(0.0);
     let one = isa.splat(1.0);
-    let x = isa.min(isa.max(x, zero), one);
-    // log2: e = (bits − bits(1/√2)) >> 23 (arithmetic), m = bits − (e << 23), u = m − 1.
-    let bits = isa.to_bits(x);
-    let e = isa.shr23(isa.sub_i(bits, isa.splat_i(FRAC_1_SQRT_2_BITS as i32)));
-    let u = isa.sub(isa.of_bits(isa.sub_i(bits, isa.shl23(e))), one);
-    let l = mad(isa, u, horner(isa, lp, u), isa.to_f32(e));
-    let l = isa.select(isa.gt(x, zero), l, isa.splat(LOG2_ZERO));
+    let b = isa.min_i(isa.max_i(isa.to_bits(x), isa.splat_i(0)), isa.splat_i(ONE_BITS));
+    // log2: d = bits − bits(1/√2), e = d >> 23 (arithmetic), 1 + u = bits(1/√2) + (d mod 2²³).
+    let d = isa.sub_i(b, isa.splat_i(FRAC_1_SQRT_2_BITS as i32));
+    let e = isa.shr23(d);
+    let m = isa.add_i(isa.and_i(d, isa.splat_i(MANTISSA_BITS)), isa.splat_i(FRAC_1_SQRT_2_BITS as i32));
+    let u = isa.sub(isa.of_bits(m), one);
+    let mut l = mad(isa, u, horner(isa, lp, u), isa.to_f32(e));
+    if n < 1.0 {
+        l = isa.select(isa.gt(isa.of_bits(b), isa.splat(0.0)), l, isa.splat(LOG2_ZERO));
+    }
     let y = isa.mul(isa.splat(n), l);
     // exp2 for y ≤ 0: k = round(y) through 1.5·2²³, f = y − k, 2^k in the exponent field.
-    let yc = isa.min(isa.max(y, isa.splat(-126.0)), zero);
+    let yc = isa.max(y, isa.splat(-126.0));
     let t = isa.add(yc, isa.splat(MAGIC));
     let k = isa.sub(t, isa.splat(MAGIC));
     let f = isa.sub(yc, k);
     let q = mad(isa, f, horner(isa, ep, f), one);
-    let kb = isa.sub_i(isa.to_bits(t), isa.splat_i(MAGIC.to_bits() as i32));
-    let scale = isa.of_bits(isa.shl23(isa.add_i(kb, isa.splat_i(127))));
-    isa.keep(isa.ge(y, isa.splat(-126.0)), isa.mul(q, scale))
+    let scale = isa.of_bits(isa.shl23(isa.sub_i(isa.to_bits(t), isa.splat_i(SCALE_BIAS))));
+    isa.mul_keep(isa.ge(y, isa.splat(-126.0)), q, scale)
 }
 
 /// `clamp(x, 0, 1)^n` for the kernel selected by `P` (finite `x`); `pw` is `(n, below)` for

@@ -173,6 +173,23 @@ impl Isa for V4 {
     fn to_f32(self, a: __m512i) -> __m512 {
         self.avx512f._mm512_cvtepi32_ps(a)
     }
+    #[inline(always)]
+    fn max_i(self, a: __m512i, b: __m512i) -> __m512i {
+        self.avx512f._mm512_max_epi32(a, b)
+    }
+    #[inline(always)]
+    fn min_i(self, a: __m512i, b: __m512i) -> __m512i {
+        self.avx512f._mm512_min_epi32(a, b)
+    }
+    #[inline(always)]
+    fn and_i(self, a: __m512i, b: __m512i) -> __m512i {
+        self.avx512f._mm512_and_si512(a, b)
+    }
+    /// `vmulps` with a zeroing mask.
+    #[inline(always)]
+    fn mul_keep(self, m: __mmask16, a: __m512, b: __m512) -> __m512 {
+        self.avx512f._mm512_maskz_mul_ps(m, a, b)
+    }
 }
 
 impl Isa for V3 {
@@ -324,5 +341,17 @@ impl Isa for V3 {
     #[inline(always)]
     fn to_f32(self, a: __m256i) -> __m256 {
         self.avx._mm256_cvtepi32_ps(a)
+    }
+    #[inline(always)]
+    fn max_i(self, a: __m256i, b: __m256i) -> __m256i {
+        self.avx2._mm256_max_epi32(a, b)
+    }
+    #[inline(always)]
+    fn min_i(self, a: __m256i, b: __m256i) -> __m256i {
+        self.avx2._mm256_min_epi32(a, b)
+    }
+    #[inline(always)]
+    fn and_i(self, a: __m256i, b: __m256i) -> __m256i {
+        self.avx2._mm256_and_si256(a, b)
     }
 }

@@ -69,16 +69,32 @@ const EXP2_WIDE: [f64; 6] = [
 /// or accept it (an absolute error below `x^n ≤ 2^(−126·n)`).
 #[inline(always)]
 fn split(x: f32) -> (i32, f32) {
-    let bits = x.to_bits();
-    // Arithmetic shift of (bits − bits(1/√2)): floor division by 2²³, so e = −1 below 1/√2.
-    let e = (bits.wrapping_sub(FRAC_1_SQRT_2_BITS) as i32) >> 23;
-    let m = f32::from_bits(bits.wrapping_sub((e << 23) as u32));
-    (e, m - 1.0)
+    let (e, m) = split_bits(x.to_bits() as i32);
+    (e, f32::from_bits(m as u32) - 1.0)
 }
 
-/// `log2 x` for `x ∈ [0, 1]` with the coefficients `p`; `LOG2_ZERO` at 0.
+/// [`split`] on the bits: `(e, bits of 1 + u)`. With `d = bits − bits(1/√2)`, the
+/// arithmetic shift `e = d >> 23` is floor division by 2²³ (so `e = −1` below `1/√2`), and
+/// `bits − (e << 23) = bits(1/√2) + (d mod 2²³)`: a mask and an add, the form the vector
+/// loops use (integer operations, off the floating-point ports' critical shifts).
 #[inline(always)]
-pub(super) fn log2_unit<const FMA: bool, const N: usize>(x: f32, p: &[f32; N]) -> f32 {
+fn split_bits(bits: i32) -> (i32, i32) {
+    let d = bits.wrapping_sub(FRAC_1_SQRT_2_BITS as i32);
+    (d >> 23, (d & MANTISSA_BITS).wrapping_add(FRAC_1_SQRT_2_BITS as i32))
+}
+
+/// The mantissa field.
+pub(crate) const MANTISSA_BITS: i32 = 0x007f_ffff;
+/// Bits of `1.0`.
+pub(crate) const ONE_BITS: i32 = 0x3f80_0000;
+/// `bits(MAGIC) − 127`: `bits(t) − SCALE_BIAS = k + 127`, the exponent field of `2^k`, for
+/// `t = k + MAGIC` (one integer subtraction instead of two).
+pub(crate) const SCALE_BIAS: i32 = MAGIC.to_bits() as i32 - 127;
+
+/// `log2 x` for `x ∈ [0, 1]` with the coefficients `p`; `LOG2_ZERO` at 0 (the plain form
+/// of [`pow_f32`]'s first half, which the tests hold it to).
+#[cfg(test)]
+fn log2_unit<const FMA: bool, const N: usize>(x: f32, p: &[f32; N]) -> f32 {
     let (e, u) = split(x);
     let l = mad::<FMA>(u, horner::<FMA, N>(p, u), e as f32);
     if x > 0.0 { l } else { LOG2_ZERO }
@@ -112,11 +128,34 @@ pub(super) fn exp2_nonpositive<const FMA: bool, const N: usize>(y: f32, r: &[f32
 /// [`Precision::kernel`](super::Precision::kernel) never picks them for such `n`.
 pub(crate) const SUBNORMAL_SAFE_N: f32 = 0.25;
 
-/// `x^n` through f32 polynomials.
+/// `x^n` through f32 polynomials: `log2` then `exp2`, the steps of [`log2_unit`] and
+/// [`exp2_nonpositive`] with the same bits for every `x` that is not NaN, in fewer
+/// operations (the batch loop's register form, `src/batch/registers.rs`, does the same ones):
+/// - `clamp(x, 0, 1)` on the bits as signed integers: negatives (`−0` included) become
+///   `+0`, everything above 1 becomes 1 (for floats of one sign the integer order is the
+///   float order);
+/// - for `n ≥ 1` no test for `x = 0`: `+0` splits as `2⁻¹²⁷·1`, `log2 = −127` exactly,
+///   and `y = −127·n < −126` is flushed to 0 like every result below `2⁻¹²⁶` (for
+///   `n < 1`, where `−127·n` would not be, `x = 0` still takes `LOG2_ZERO`);
+/// - no upper clamp of `y`: `log2 x ≤ 0` on `[0, 1]` (`u·P(u) < 0` for `u < 0`, and
+///   `−1 + u·P(u) ≤ −½` below `1/√2`), so `y = n·log2 x ≤ 0`;
+/// - `2^k`'s exponent field in one subtraction ([`SCALE_BIAS`]).
 #[inline(always)]
 fn pow_f32<const FMA: bool, const L: usize, const E: usize>(x: f32, n: f32, lp: &[f32; L], ep: &[f32; E]) -> f32 {
-    let x = clamp_unit(x);
-    exp2_nonpositive::<FMA, E>(n * log2_unit::<FMA, L>(x, lp), ep)
+    let b = (x.to_bits() as i32).clamp(0, ONE_BITS);
+    let (e, m) = split_bits(b);
+    let u = f32::from_bits(m as u32) - 1.0;
+    let l = mad::<FMA>(u, horner::<FMA, L>(lp, u), e as f32);
+    let l = if n < 1.0 && b == 0 { LOG2_ZERO } else { l };
+    let y = n * l;
+    let yc = y.max(-126.0);
+    let t = yc + MAGIC; // round(yc) + 1.5·2²³, exact
+    let k = t - MAGIC; // round(yc), exact
+    let f = yc - k; // ∈ [−½, ½], exact
+    let q = mad::<FMA>(f, horner::<FMA, E>(ep, f), 1.0);
+    // 2^k, k ∈ [−126, 0]: t and MAGIC share a binade with ulp 1, so their bits differ by k.
+    let scale = f32::from_bits(((t.to_bits() as i32).wrapping_sub(SCALE_BIAS) << 23) as u32);
+    if y >= -126.0 { q * scale } else { 0.0 }
 }
 
 /// `x^n ≈ exp2(n·log2 x)`, `log2` of degree 5 and `exp2` of degree 3: the cheap level.
@@ -337,6 +376,46 @@ mod tests {
         }
         assert_eq!(PolyWide::new(3.0).pow(0.25), 1.0 / 64.0);
         assert_eq!(PolyFast::new(1.0).pow(0.5), 0.5); // 2⁻¹: f = 0, q = 1
+    }
+
+    /// The plain composition `pow_f32` was cut down from: clamp, `log2` with the zero test,
+    /// `exp2` with both clamps and the flush.
+    fn plain<const FMA: bool, const L: usize, const E: usize>(x: f32, n: f32, lp: &[f32; L], ep: &[f32; E]) -> f32 {
+        exp2_nonpositive::<FMA, E>(n * log2_unit::<FMA, L>(clamp_unit(x), lp), ep)
+    }
+
+    fn same_bits_as_plain<const FMA: bool>() {
+        let mut xs: Vec<f32> = vec![0.0, -0.0, 1.0, 1.5, -0.5, f32::INFINITY, f32::NEG_INFINITY, f32::MIN_POSITIVE];
+        xs.extend((0..23).map(|k| f32::from_bits(1 << k)));
+        xs.extend((1..=2048).map(|k| f32::from_bits(1.0f32.to_bits() - k)));
+        xs.extend((0..=4096).map(|k| k as f32 / 4096.0));
+        let mut s = 0x2545_f491_4f6c_dd1d_u64;
+        xs.extend((0..4096).map(|_| {
+            s ^= s << 13;
+            s ^= s >> 7;
+            s ^= s << 17;
+            f32::from_bits((s >> 32) as u32 & 0x7fff_ffff).min(1.0)
+        }));
+        for n in [0.0, 1e-6, 0.1, 0.5, 0.99, 1.0, 1.5, 37.5, 50.0, 127.3, 1e6, 1e30, f32::MAX] {
+            for &x in &xs {
+                let (a, b) = (
+                    pow_f32::<FMA, 5, 3>(x, n, &LOG2_FAST, &EXP2_FAST),
+                    plain::<FMA, 5, 3>(x, n, &LOG2_FAST, &EXP2_FAST),
+                );
+                assert_eq!(a.to_bits(), b.to_bits(), "fast, n = {n}, x = {x:e}: {a:e} against {b:e}");
+                let (a, b) = (
+                    pow_f32::<FMA, 6, 5>(x, n, &LOG2_FINE, &EXP2_FINE),
+                    plain::<FMA, 6, 5>(x, n, &LOG2_FINE, &EXP2_FINE),
+                );
+                assert_eq!(a.to_bits(), b.to_bits(), "fine, n = {n}, x = {x:e}: {a:e} against {b:e}");
+            }
+        }
+    }
+
+    #[test]
+    fn the_short_form_has_the_plain_forms_bits() {
+        same_bits_as_plain::<false>();
+        same_bits_as_plain::<true>();
     }
 
     #[test]
