@@ -74,10 +74,13 @@ pub(super) trait Isa: Copy {
     fn bits(self, m: Self::M) -> u32;
     /// `a` where `m`, else 0.
     fn keep(self, m: Self::M, a: Self::F) -> Self::F;
-    /// `a·b` where `m`, else 0 (`keep(m, mul(a, b))`; one zero-masked product on AVX-512).
+    /// `a·2^k` where `m`, else 0, for `k` a whole number and `p2 = 2^k`: `keep(m, mul(a, p2))`,
+    /// or on AVX-512 one zero-masked `vscalefps` from `k` (the caller's `p2` is then dead
+    /// code). The same bits wherever `a·2^k` is a normal number (the product is exact).
     #[inline(always)]
-    fn mul_keep(self, m: Self::M, a: Self::F, b: Self::F) -> Self::F {
-        self.keep(m, self.mul(a, b))
+    fn mul_pow2_keep(self, m: Self::M, a: Self::F, k: Self::F, p2: Self::F) -> Self::F {
+        let _ = k;
+        self.keep(m, self.mul(a, p2))
     }
     /// The two halves widened to f64 (low lanes first).
     fn widen(self, a: Self::F) -> [Self::D; 2];

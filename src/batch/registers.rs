@@ -218,11 +218,15 @@ fn by_shape<I: Isa, const U: usize, K: PowerKernel, const A: bool>(
             _ => mismatch(scene, kernel, samples, out),
         },
         Shape::KIND_POLY_FAST => match kernel.shape() {
-            Shape::PolyFast { n } => run::<I, U, K, POW_POLY_FAST, A>(isa, scene, kernel, (0, n), samples, out),
+            Shape::PolyFast { n } => {
+                run::<I, U, K, POW_POLY_FAST, A>(isa, scene, kernel, (u32::from(n < 1.0), n), samples, out)
+            }
             _ => mismatch(scene, kernel, samples, out),
         },
         Shape::KIND_POLY_FINE => match kernel.shape() {
-            Shape::PolyFine { n } => run::<I, U, K, POW_POLY_FINE, A>(isa, scene, kernel, (0, n), samples, out),
+            Shape::PolyFine { n } => {
+                run::<I, U, K, POW_POLY_FINE, A>(isa, scene, kernel, (u32::from(n < 1.0), n), samples, out)
+            }
             _ => mismatch(scene, kernel, samples, out),
         },
         _ => match kernel.shape() {
@@ -230,8 +234,12 @@ fn by_shape<I: Isa, const U: usize, K: PowerKernel, const A: bool>(
             Shape::IntegerWide { n, below } => {
                 run::<I, U, K, POW_INTEGER_WIDE, A>(isa, scene, kernel, (n, below), samples, out);
             }
-            Shape::PolyFast { n } => run::<I, U, K, POW_POLY_FAST, A>(isa, scene, kernel, (0, n), samples, out),
-            Shape::PolyFine { n } => run::<I, U, K, POW_POLY_FINE, A>(isa, scene, kernel, (0, n), samples, out),
+            Shape::PolyFast { n } => {
+                run::<I, U, K, POW_POLY_FAST, A>(isa, scene, kernel, (u32::from(n < 1.0), n), samples, out)
+            }
+            Shape::PolyFine { n } => {
+                run::<I, U, K, POW_POLY_FINE, A>(isa, scene, kernel, (u32::from(n < 1.0), n), samples, out)
+            }
             Shape::Opaque => run::<I, U, K, POW_OPAQUE, A>(isa, scene, kernel, opaque, samples, out),
         },
     }
@@ -263,10 +271,10 @@ fn rsqrt<I: Isa>(isa: I, x: I::F) -> I::F {
     isa.mul(y, isa.fnmadd(isa.mul(h, y), y, isa.splat(1.5)))
 }
 
-/// Bit `i` set where lane `i` of `x` is in `[TINY, ∞)` (false for NaN).
+/// Set where lane `i` of `x` is in `[TINY, ∞)` (false for NaN).
 #[inline(always)]
-fn ordinary_len2<I: Isa>(isa: I, x: I::F) -> u32 {
-    isa.bits(isa.and(isa.ge(x, isa.splat(TINY)), isa.lt(x, isa.splat(f32::INFINITY))))
+fn ordinary_len2<I: Isa>(isa: I, x: I::F) -> I::M {
+    isa.and(isa.ge(x, isa.splat(TINY)), isa.lt(x, isa.splat(f32::INFINITY)))
 }
 
 /// `x^n` for every element by repeated squaring over the bits of `n`, with `mul` the
@@ -354,7 +362,13 @@ fn horner<I: Isa, const N: usize>(isa: I, c: &[f32; N], t: I::F) -> I::F {
 /// [`PolyFast`](crate::power::PolyFast) (7 of them integer), 29 for
 /// [`PolyFine`](crate::power::PolyFine); for `n < 1` two more (the test for `x = 0`).
 #[inline(always)]
-fn poly<I: Isa, const L: usize, const E: usize>(isa: I, n: f32, lp: &[f32; L], ep: &[f32; E], x: I::F) -> I::F {
+fn poly<I: Isa, const L: usize, const E: usize>(
+    isa: I,
+    (small, n): (bool, f32),
+    lp: &[f32; L],
+    ep: &[f32; E],
+    x: I::F,
+) -> I::F {
     let one = isa.splat(1.0);
     let b = isa.min_i(isa.max_i(isa.to_bits(x), isa.splat_i(0)), isa.splat_i(ONE_BITS));
     // log2: d = bits − bits(1/√2), e = d >> 23 (arithmetic), 1 + u = bits(1/√2) + (d mod 2²³).
@@ -363,7 +377,7 @@ fn poly<I: Isa, const L: usize, const E: usize>(isa: I, n: f32, lp: &[f32; L], e
     let m = isa.add_i(isa.and_i(d, isa.splat_i(MANTISSA_BITS)), isa.splat_i(FRAC_1_SQRT_2_BITS as i32));
     let u = isa.sub(isa.of_bits(m), one);
     let mut l = mad(isa, u, horner(isa, lp, u), isa.to_f32(e));
-    if n < 1.0 {
+    if small {
         l = isa.select(isa.gt(isa.of_bits(b), isa.splat(0.0)), l, isa.splat(LOG2_ZERO));
     }
     let y = isa.mul(isa.splat(n), l);
@@ -373,12 +387,15 @@ fn poly<I: Isa, const L: usize, const E: usize>(isa: I, n: f32, lp: &[f32; L], e
     let k = isa.sub(t, isa.splat(MAGIC));
     let f = isa.sub(yc, k);
     let q = mad(isa, f, horner(isa, ep, f), one);
+    // q·2^k, k ∈ [−126, 0], is normal wherever it is kept (`f ≥ 0`, so `q ≥ 1`, at k = −126):
+    // the product is exact, and AVX-512's `vscalefps` from `k` gives the same bits.
     let scale = isa.of_bits(isa.shl23(isa.sub_i(isa.to_bits(t), isa.splat_i(SCALE_BIAS))));
-    isa.mul_keep(isa.ge(y, isa.splat(-126.0)), q, scale)
+    isa.mul_pow2_keep(isa.ge(y, isa.splat(-126.0)), q, k, scale)
 }
 
 /// `clamp(x, 0, 1)^n` for the kernel selected by `P` (finite `x`); `pw` is `(n, below)` for
-/// the integer kernels, `(0, n)` for the polynomial ones.
+/// the integer kernels, `(n < 1, n)` for the polynomial ones (whether `x = 0` needs its
+/// test: a flag set once per call, not a float compare per register).
 #[inline(always)]
 fn pow<I: Isa, const U: usize, K: PowerKernel, const P: u8>(
     isa: I,
@@ -393,9 +410,9 @@ fn pow<I: Isa, const U: usize, K: PowerKernel, const P: u8>(
         let mut r = x;
         for u in 0..U {
             r[u] = if P == POW_POLY_FAST {
-                poly::<I, 5, 3>(isa, below, &LOG2_FAST, &EXP2_FAST, x[u])
+                poly::<I, 5, 3>(isa, (n != 0, below), &LOG2_FAST, &EXP2_FAST, x[u])
             } else {
-                poly::<I, 6, 5>(isa, below, &LOG2_FINE, &EXP2_FINE, x[u])
+                poly::<I, 6, 5>(isa, (n != 0, below), &LOG2_FINE, &EXP2_FINE, x[u])
             };
         }
         return r;
@@ -447,15 +464,24 @@ fn block<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool, con
     let one = isa.splat(1.0);
     let [nx, ny, nz] = r.n;
     let mut inv = [zero; U];
-    let mut fine = [0; U];
+    // The lanes kept so far, as masks (one `and` per test; turned into bits once, after the
+    // light loop); `fine` holds the bit-level ones.
+    let mut ok = [isa.ge(zero, zero); U];
+    let mut fine = [u32::MAX; U];
     for u in 0..U {
         let l2 = isa.fmadd(nx[u], nx[u], isa.fmadd(ny[u], ny[u], isa.mul(nz[u], nz[u])));
-        fine[u] = ordinary_len2(isa, l2);
+        ok[u] = ordinary_len2(isa, l2);
         inv[u] = rsqrt(isa, l2);
     }
-    // V per lane (a local viewer) or broadcast.
+    // V per lane (a local viewer) or broadcast, as `V = dv·rv` (`dv = eye − p`, `rv =
+    // 1/‖dv‖`; an infinite viewer has `dv = V`, `rv = 1`). `V` itself is formed only where
+    // `N̂·V` or Phong's `L·V` need it: a sum `X + V` is `fma(dv, rv, X)` (three products
+    // fewer per sample; with `rv = 1` the same bits as the sum).
     let mut v = [[isa.splat(ctx.v[0]); U], [isa.splat(ctx.v[1]); U], [isa.splat(ctx.v[2]); U]];
+    let mut dv = v;
+    let mut rv = [one; U];
     if !S && let Some(eye) = ctx.eye {
+        let need_v = ctx.two_sided || (ctx.specular_on && ctx.phong);
         for u in 0..U {
             let d = [
                 isa.sub(isa.splat(eye[0]), r.p[0][u]),
@@ -463,10 +489,13 @@ fn block<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool, con
                 isa.sub(isa.splat(eye[2]), r.p[2][u]),
             ];
             let d2 = dot3(isa, d, d);
-            fine[u] &= ordinary_len2(isa, d2);
-            let rv = rsqrt(isa, d2);
+            ok[u] = isa.and(ok[u], ordinary_len2(isa, d2));
+            rv[u] = rsqrt(isa, d2);
             for c in 0..3 {
-                v[c][u] = isa.mul(d[c], rv);
+                dv[c][u] = d[c];
+                if need_v {
+                    v[c][u] = isa.mul(d[c], rv[u]);
+                }
             }
         }
     }
@@ -481,7 +510,7 @@ fn block<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool, con
         for u in 0..U {
             // The side is the sign of N̂·V, folded into 1/‖N‖ (so into every N̂·X below).
             let back = isa.lt(ndv[u], zero);
-            fine[u] &= isa.bits(isa.ge(isa.abs(ndv[u]), isa.splat(EDGE)));
+            ok[u] = isa.and(ok[u], isa.ge(isa.abs(ndv[u]), isa.splat(EDGE)));
             if ctx.back_material {
                 fine[u] &= !isa.bits(back);
             }
@@ -522,7 +551,7 @@ fn block<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool, con
                     isa.sub(isa.splat(lp.l[2]), r.p[2][u]),
                 ];
                 let d2 = dot3(isa, d, d);
-                fine[u] &= ordinary_len2(isa, d2);
+                ok[u] = isa.and(ok[u], ordinary_len2(isa, d2));
                 let rl = rsqrt(isa, d2);
                 for c in 0..3 {
                     l[c][u] = isa.mul(d[c], rl);
@@ -544,12 +573,12 @@ fn block<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool, con
                     let inside = isa.and(isa.ge(c[u], isa.splat(cos_cut)), isa.gt(c[u], zero));
                     f[u] = isa.mul(f[u], isa.keep(inside, pc[u]));
                     // At the cone's edge the two paths' rounding may decide differently.
-                    fine[u] &= isa.bits(isa.ge(isa.abs(isa.sub(c[u], isa.splat(cos_cut))), isa.splat(EDGE)));
+                    ok[u] = isa.and(ok[u], isa.ge(isa.abs(isa.sub(c[u], isa.splat(cos_cut))), isa.splat(EDGE)));
                 }
             }
             if per_sample_f {
                 for u in 0..U {
-                    fine[u] &= isa.bits(isa.le(f[u], isa.splat(BIG)));
+                    ok[u] = isa.and(ok[u], isa.le(f[u], isa.splat(BIG)));
                 }
             }
             for u in 0..U {
@@ -559,9 +588,13 @@ fn block<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool, con
                     base[u] = if ctx.phong {
                         isa.fmsub(isa.mul(ndl[u], isa.splat(2.0)), ndv[u], dot3(isa, lu, v_at(u)))
                     } else {
-                        let s = [isa.add(lu[0], v[0][u]), isa.add(lu[1], v[1][u]), isa.add(lu[2], v[2][u])];
+                        let s = [
+                            isa.fmadd(dv[0][u], rv[u], lu[0]),
+                            isa.fmadd(dv[1][u], rv[u], lu[1]),
+                            isa.fmadd(dv[2][u], rv[u], lu[2]),
+                        ];
                         let s2 = dot3(isa, s, s);
-                        fine[u] &= isa.bits(isa.ge(s2, isa.splat(NEAR_OPPOSITE)));
+                        ok[u] = isa.and(ok[u], isa.ge(s2, isa.splat(NEAR_OPPOSITE)));
                         isa.mul(isa.mul(dot3(isa, [nx[u], ny[u], nz[u]], s), inv[u]), rsqrt(isa, s2))
                     };
                 }
@@ -579,12 +612,12 @@ fn block<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool, con
                         }
                         (None, false) => {
                             let s = [
-                                isa.add(isa.splat(lp.l[0]), v[0][u]),
-                                isa.add(isa.splat(lp.l[1]), v[1][u]),
-                                isa.add(isa.splat(lp.l[2]), v[2][u]),
+                                isa.fmadd(dv[0][u], rv[u], isa.splat(lp.l[0])),
+                                isa.fmadd(dv[1][u], rv[u], isa.splat(lp.l[1])),
+                                isa.fmadd(dv[2][u], rv[u], isa.splat(lp.l[2])),
                             ];
                             let s2 = dot3(isa, s, s);
-                            fine[u] &= isa.bits(isa.ge(s2, isa.splat(NEAR_OPPOSITE)));
+                            ok[u] = isa.and(ok[u], isa.ge(s2, isa.splat(NEAR_OPPOSITE)));
                             isa.mul(isa.mul(dot3(isa, [nx[u], ny[u], nz[u]], s), inv[u]), rsqrt(isa, s2))
                         }
                     };
@@ -612,7 +645,7 @@ fn block<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool, con
             for u in 0..U {
                 // At the gate's edge (N̂·L ≈ 0) the two paths' rounding may decide
                 // differently, and the highlight need not be small there.
-                fine[u] &= isa.bits(isa.ge(isa.abs(ndl[u]), isa.splat(EDGE)));
+                ok[u] = isa.and(ok[u], isa.ge(isa.abs(ndl[u]), isa.splat(EDGE)));
                 // The gate: no highlight where N·L ≤ 0.
                 let mut p = isa.keep(isa.gt(ndl[u], zero), p[u]);
                 if per_sample_f {
@@ -624,6 +657,9 @@ fn block<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool, con
                 }
             }
         }
+    }
+    for u in 0..U {
+        fine[u] &= isa.bits(ok[u]);
     }
     let mut o = diff;
     for u in 0..U {

@@ -185,10 +185,10 @@ impl Isa for V4 {
     fn and_i(self, a: __m512i, b: __m512i) -> __m512i {
         self.avx512f._mm512_and_si512(a, b)
     }
-    /// `vmulps` with a zeroing mask.
+    /// `vscalefps` with a zeroing mask: `a·2^⌊k⌋`, exact where the result is normal.
     #[inline(always)]
-    fn mul_keep(self, m: __mmask16, a: __m512, b: __m512) -> __m512 {
-        self.avx512f._mm512_maskz_mul_ps(m, a, b)
+    fn mul_pow2_keep(self, m: __mmask16, a: __m512, k: __m512, _p2: __m512) -> __m512 {
+        self.avx512f._mm512_maskz_scalef_ps(m, a, k)
     }
 }
 
