@@ -36,6 +36,12 @@ pub(super) trait Isa: Copy {
 
     /// Whether `fmadd` and friends are fused (the power kernels' `FMA` parameter).
     const FMA: bool;
+    /// Whether the loop may keep more values live across the light loop: the lane masks of
+    /// the keep-tests (else turned into bits at each test) and a local viewer's `eye − p`
+    /// with `1/‖eye − p‖` (else `V` itself). True for the portable loop only (local scene
+    /// 9.2 → 6.3 ns/sample); on AVX2 (16 registers) the local scene went 2.67 → 3.1 ns and
+    /// on AVX-512 it measured ≈ 10% slower, so both keep the bits and `V`.
+    const ROOM: bool = true;
 
     fn splat(self, x: f32) -> Self::F;
     fn add(self, a: Self::F, b: Self::F) -> Self::F;

@@ -14,6 +14,9 @@
 //!   about 1 ulp; `vrsqrtps` (≤ 1.5·2⁻¹²) leaves 3.4·2⁻²⁴ ≈ 2.0e-7, about 2–3 ulp. The
 //!   portable form starts from the classic bit-level guess (≤ 3.4e-2) and takes three steps
 //!   (1.8e-3, 4.6e-6, then rounding: a few ulp);
+//! - a local viewer's `V` is formed only where `N̂·V` or Phong's `L·V` need it, on the
+//!   portable loop ([`Isa::ROOM`]): there `L + V` is `fma(eye − p, 1/‖eye − p‖, L)`, three
+//!   products fewer (the x86 loops keep `V`: the extra live registers cost more than that);
 //! - `N` itself is never normalised: `N̂·X = (N·X)·(1/‖N‖)` for every `X`; Phong's
 //!   `R·V = 2(N̂·L)(N̂·V) − L·V` without forming `R`; with two-sided lighting the sign of
 //!   `N̂·V` is folded into `1/‖N‖`;
@@ -34,7 +37,8 @@
 //!   are inlined as vector code (found through the hidden [`PowerKernel::shape`], and
 //!   compiled only for the kernel type's own shape, `PowerKernel::SHAPE_KIND`); the two
 //!   polynomial ones in the same operations and order as their `pow_block`, so with the
-//!   same bits (about 30 and 34 operations per register); every other kernel runs its own
+//!   same bits (23 and 26 operations per register on AVX-512, 26 and 29 on the others: see
+//!   [`poly`]); every other kernel runs its own
 //!   `pow_block` on the lanes (stored to a 16-lane block and loaded back).
 //!
 //! **The rare cases are not on this path.** A sample goes to the per-sample path
@@ -271,6 +275,17 @@ fn rsqrt<I: Isa>(isa: I, x: I::F) -> I::F {
     isa.mul(y, isa.fnmadd(isa.mul(h, y), y, isa.splat(1.5)))
 }
 
+/// Adds a keep-test: `m` into the mask `ok` where the instruction set has the room
+/// ([`Isa::ROOM`]), else into the bits `fine`.
+#[inline(always)]
+fn keep_if<I: Isa>(isa: I, ok: &mut I::M, fine: &mut u32, m: I::M) {
+    if I::ROOM {
+        *ok = isa.and(*ok, m);
+    } else {
+        *fine &= isa.bits(m);
+    }
+}
+
 /// Set where lane `i` of `x` is in `[TINY, ∞)` (false for NaN).
 #[inline(always)]
 fn ordinary_len2<I: Isa>(isa: I, x: I::F) -> I::M {
@@ -470,7 +485,11 @@ fn block<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool, con
     let mut fine = [u32::MAX; U];
     for u in 0..U {
         let l2 = isa.fmadd(nx[u], nx[u], isa.fmadd(ny[u], ny[u], isa.mul(nz[u], nz[u])));
-        ok[u] = ordinary_len2(isa, l2);
+        if I::ROOM {
+            ok[u] = ordinary_len2(isa, l2);
+        } else {
+            fine[u] = isa.bits(ordinary_len2(isa, l2));
+        }
         inv[u] = rsqrt(isa, l2);
     }
     // V per lane (a local viewer) or broadcast, as `V = dv·rv` (`dv = eye − p`, `rv =
@@ -481,7 +500,7 @@ fn block<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool, con
     let mut dv = v;
     let mut rv = [one; U];
     if !S && let Some(eye) = ctx.eye {
-        let need_v = ctx.two_sided || (ctx.specular_on && ctx.phong);
+        let need_v = ctx.two_sided || (ctx.specular_on && ctx.phong) || !I::ROOM;
         for u in 0..U {
             let d = [
                 isa.sub(isa.splat(eye[0]), r.p[0][u]),
@@ -489,7 +508,7 @@ fn block<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool, con
                 isa.sub(isa.splat(eye[2]), r.p[2][u]),
             ];
             let d2 = dot3(isa, d, d);
-            ok[u] = isa.and(ok[u], ordinary_len2(isa, d2));
+            keep_if(isa, &mut ok[u], &mut fine[u], ordinary_len2(isa, d2));
             rv[u] = rsqrt(isa, d2);
             for c in 0..3 {
                 dv[c][u] = d[c];
@@ -498,6 +517,11 @@ fn block<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool, con
                 }
             }
         }
+    }
+    if !I::ROOM {
+        // `fma(V, 1, X)` is `X + V` (the same bits), and `eye − p` is not kept.
+        dv = v;
+        rv = [one; U];
     }
     let v_at = |u: usize| [v[0][u], v[1][u], v[2][u]];
     let mut ndv = [zero; U];
@@ -510,7 +534,7 @@ fn block<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool, con
         for u in 0..U {
             // The side is the sign of N̂·V, folded into 1/‖N‖ (so into every N̂·X below).
             let back = isa.lt(ndv[u], zero);
-            ok[u] = isa.and(ok[u], isa.ge(isa.abs(ndv[u]), isa.splat(EDGE)));
+            keep_if(isa, &mut ok[u], &mut fine[u], isa.ge(isa.abs(ndv[u]), isa.splat(EDGE)));
             if ctx.back_material {
                 fine[u] &= !isa.bits(back);
             }
@@ -551,7 +575,7 @@ fn block<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool, con
                     isa.sub(isa.splat(lp.l[2]), r.p[2][u]),
                 ];
                 let d2 = dot3(isa, d, d);
-                ok[u] = isa.and(ok[u], ordinary_len2(isa, d2));
+                keep_if(isa, &mut ok[u], &mut fine[u], ordinary_len2(isa, d2));
                 let rl = rsqrt(isa, d2);
                 for c in 0..3 {
                     l[c][u] = isa.mul(d[c], rl);
@@ -573,12 +597,17 @@ fn block<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool, con
                     let inside = isa.and(isa.ge(c[u], isa.splat(cos_cut)), isa.gt(c[u], zero));
                     f[u] = isa.mul(f[u], isa.keep(inside, pc[u]));
                     // At the cone's edge the two paths' rounding may decide differently.
-                    ok[u] = isa.and(ok[u], isa.ge(isa.abs(isa.sub(c[u], isa.splat(cos_cut))), isa.splat(EDGE)));
+                    keep_if(
+                        isa,
+                        &mut ok[u],
+                        &mut fine[u],
+                        isa.ge(isa.abs(isa.sub(c[u], isa.splat(cos_cut))), isa.splat(EDGE)),
+                    );
                 }
             }
             if per_sample_f {
                 for u in 0..U {
-                    ok[u] = isa.and(ok[u], isa.le(f[u], isa.splat(BIG)));
+                    keep_if(isa, &mut ok[u], &mut fine[u], isa.le(f[u], isa.splat(BIG)));
                 }
             }
             for u in 0..U {
@@ -594,7 +623,7 @@ fn block<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool, con
                             isa.fmadd(dv[2][u], rv[u], lu[2]),
                         ];
                         let s2 = dot3(isa, s, s);
-                        ok[u] = isa.and(ok[u], isa.ge(s2, isa.splat(NEAR_OPPOSITE)));
+                        keep_if(isa, &mut ok[u], &mut fine[u], isa.ge(s2, isa.splat(NEAR_OPPOSITE)));
                         isa.mul(isa.mul(dot3(isa, [nx[u], ny[u], nz[u]], s), inv[u]), rsqrt(isa, s2))
                     };
                 }
@@ -617,7 +646,7 @@ fn block<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool, con
                                 isa.fmadd(dv[2][u], rv[u], isa.splat(lp.l[2])),
                             ];
                             let s2 = dot3(isa, s, s);
-                            ok[u] = isa.and(ok[u], isa.ge(s2, isa.splat(NEAR_OPPOSITE)));
+                            keep_if(isa, &mut ok[u], &mut fine[u], isa.ge(s2, isa.splat(NEAR_OPPOSITE)));
                             isa.mul(isa.mul(dot3(isa, [nx[u], ny[u], nz[u]], s), inv[u]), rsqrt(isa, s2))
                         }
                     };
@@ -645,7 +674,7 @@ fn block<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool, con
             for u in 0..U {
                 // At the gate's edge (N̂·L ≈ 0) the two paths' rounding may decide
                 // differently, and the highlight need not be small there.
-                ok[u] = isa.and(ok[u], isa.ge(isa.abs(ndl[u]), isa.splat(EDGE)));
+                keep_if(isa, &mut ok[u], &mut fine[u], isa.ge(isa.abs(ndl[u]), isa.splat(EDGE)));
                 // The gate: no highlight where N·L ≤ 0.
                 let mut p = isa.keep(isa.gt(ndl[u], zero), p[u]);
                 if per_sample_f {
@@ -658,8 +687,10 @@ fn block<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool, con
             }
         }
     }
-    for u in 0..U {
-        fine[u] &= isa.bits(ok[u]);
+    if I::ROOM {
+        for u in 0..U {
+            fine[u] &= isa.bits(ok[u]);
+        }
     }
     let mut o = diff;
     for u in 0..U {

@@ -28,6 +28,7 @@ impl Isa for V4 {
     type I = __m512i;
     const W: usize = 16;
     const FMA: bool = true;
+    const ROOM: bool = false;
 
     #[inline(always)]
     fn vectorize<Op: Body>(self, op: Op) -> Op::Output {
@@ -199,6 +200,7 @@ impl Isa for V3 {
     type I = __m256i;
     const W: usize = 8;
     const FMA: bool = true;
+    const ROOM: bool = false;
 
     #[inline(always)]
     fn vectorize<Op: Body>(self, op: Op) -> Op::Output {
