@@ -385,29 +385,43 @@ mod tests {
     }
 
     fn same_bits_as_plain<const FMA: bool>() {
-        let mut xs: Vec<f32> = vec![0.0, -0.0, 1.0, 1.5, -0.5, f32::INFINITY, f32::NEG_INFINITY, f32::MIN_POSITIVE];
-        xs.extend((0..23).map(|k| f32::from_bits(1 << k)));
-        xs.extend((1..=2048).map(|k| f32::from_bits(1.0f32.to_bits() - k)));
-        xs.extend((0..=4096).map(|k| k as f32 / 4096.0));
-        let mut s = 0x2545_f491_4f6c_dd1d_u64;
-        xs.extend((0..4096).map(|_| {
-            s ^= s << 13;
-            s ^= s >> 7;
-            s ^= s << 17;
-            f32::from_bits((s >> 32) as u32 & 0x7fff_ffff).min(1.0)
-        }));
         for n in [0.0, 1e-6, 0.1, 0.5, 0.99, 1.0, 1.5, 37.5, 50.0, 127.3, 1e6, 1e30, f32::MAX] {
-            for &x in &xs {
-                let (a, b) = (
+            let check = |x: f32| {
+                let fast = (
                     pow_f32::<FMA, 5, 3>(x, n, &LOG2_FAST, &EXP2_FAST),
                     plain::<FMA, 5, 3>(x, n, &LOG2_FAST, &EXP2_FAST),
                 );
-                assert_eq!(a.to_bits(), b.to_bits(), "fast, n = {n}, x = {x:e}: {a:e} against {b:e}");
-                let (a, b) = (
+                assert_eq!(
+                    fast.0.to_bits(),
+                    fast.1.to_bits(),
+                    "fast, n = {n}, x = {x:e}: {} against {}",
+                    fast.0,
+                    fast.1
+                );
+                let fine = (
                     pow_f32::<FMA, 6, 5>(x, n, &LOG2_FINE, &EXP2_FINE),
                     plain::<FMA, 6, 5>(x, n, &LOG2_FINE, &EXP2_FINE),
                 );
-                assert_eq!(a.to_bits(), b.to_bits(), "fine, n = {n}, x = {x:e}: {a:e} against {b:e}");
+                assert_eq!(
+                    fine.0.to_bits(),
+                    fine.1.to_bits(),
+                    "fine, n = {n}, x = {x:e}: {} against {}",
+                    fine.0,
+                    fine.1
+                );
+            };
+            for x in [0.0, -0.0, 1.0, 1.5, -0.5, f32::INFINITY, f32::NEG_INFINITY, f32::MIN_POSITIVE] {
+                check(x);
+            }
+            (0..23).for_each(|k| check(f32::from_bits(1 << k)));
+            (1..=2048).for_each(|k| check(f32::from_bits(1.0f32.to_bits() - k)));
+            (0..=4096).for_each(|k| check(k as f32 / 4096.0));
+            let mut s = 0x2545_f491_4f6c_dd1d_u64;
+            for _ in 0..4096 {
+                s ^= s << 13;
+                s ^= s >> 7;
+                s ^= s << 17;
+                check(f32::from_bits((s >> 32) as u32 & 0x7fff_ffff).min(1.0));
             }
         }
     }
