@@ -36,6 +36,12 @@ pub(super) trait Isa: Copy {
 
     /// Whether `fmadd` and friends are fused (the power kernels' `FMA` parameter).
     const FMA: bool;
+    /// Whether the loop may keep more values live across the light loop: the lane masks of
+    /// the keep-tests (else turned into bits at each test) and a local viewer's `eye − p`
+    /// with `1/‖eye − p‖` (else `V` itself). True for the portable loop only (local scene
+    /// 9.2 → 6.3 ns/sample); on AVX2 (16 registers) the local scene went 2.67 → 3.1 ns and
+    /// on AVX-512 it measured ≈ 10% slower, so both keep the bits and `V`.
+    const ROOM: bool = true;
 
     fn splat(self, x: f32) -> Self::F;
     fn add(self, a: Self::F, b: Self::F) -> Self::F;
@@ -74,6 +80,14 @@ pub(super) trait Isa: Copy {
     fn bits(self, m: Self::M) -> u32;
     /// `a` where `m`, else 0.
     fn keep(self, m: Self::M, a: Self::F) -> Self::F;
+    /// `a·2^k` where `m`, else 0, for `k` a whole number and `p2 = 2^k`: `keep(m, mul(a, p2))`,
+    /// or on AVX-512 one zero-masked `vscalefps` from `k` (the caller's `p2` is then dead
+    /// code). The same bits wherever `a·2^k` is a normal number (the product is exact).
+    #[inline(always)]
+    fn mul_pow2_keep(self, m: Self::M, a: Self::F, k: Self::F, p2: Self::F) -> Self::F {
+        let _ = k;
+        self.keep(m, self.mul(a, p2))
+    }
     /// The two halves widened to f64 (low lanes first).
     fn widen(self, a: Self::F) -> [Self::D; 2];
     /// The inverse of `widen`, rounding each lane to f32 once.
@@ -95,6 +109,12 @@ pub(super) trait Isa: Copy {
     fn shl23(self, a: Self::I) -> Self::I;
     /// `a as f32` (exact for `|a| ≤ 2²⁴`).
     fn to_f32(self, a: Self::I) -> Self::F;
+    /// Signed `max(a, b)`.
+    fn max_i(self, a: Self::I, b: Self::I) -> Self::I;
+    /// Signed `min(a, b)`.
+    fn min_i(self, a: Self::I, b: Self::I) -> Self::I;
+    /// `a & b`.
+    fn and_i(self, a: Self::I, b: Self::I) -> Self::I;
 }
 
 /// Lanes of the portable "instruction set".
@@ -346,6 +366,30 @@ impl<const FMA: bool> Isa for Portable<FMA> {
         let mut r = [0.0; PW];
         for i in 0..PW {
             r[i] = a[i] as f32;
+        }
+        r
+    }
+    #[inline(always)]
+    fn max_i(self, a: [i32; PW], b: [i32; PW]) -> [i32; PW] {
+        let mut r = [0; PW];
+        for i in 0..PW {
+            r[i] = a[i].max(b[i]);
+        }
+        r
+    }
+    #[inline(always)]
+    fn min_i(self, a: [i32; PW], b: [i32; PW]) -> [i32; PW] {
+        let mut r = [0; PW];
+        for i in 0..PW {
+            r[i] = a[i].min(b[i]);
+        }
+        r
+    }
+    #[inline(always)]
+    fn and_i(self, a: [i32; PW], b: [i32; PW]) -> [i32; PW] {
+        let mut r = [0; PW];
+        for i in 0..PW {
+            r[i] = a[i] & b[i];
         }
         r
     }

@@ -14,6 +14,9 @@
 //!   about 1 ulp; `vrsqrtps` (≤ 1.5·2⁻¹²) leaves 3.4·2⁻²⁴ ≈ 2.0e-7, about 2–3 ulp. The
 //!   portable form starts from the classic bit-level guess (≤ 3.4e-2) and takes three steps
 //!   (1.8e-3, 4.6e-6, then rounding: a few ulp);
+//! - a local viewer's `V` is formed only where `N̂·V` or Phong's `L·V` need it, on the
+//!   portable loop ([`Isa::ROOM`]): there `L + V` is `fma(eye − p, 1/‖eye − p‖, L)`, three
+//!   products fewer (the x86 loops keep `V`: the extra live registers cost more than that);
 //! - `N` itself is never normalised: `N̂·X = (N·X)·(1/‖N‖)` for every `X`; Phong's
 //!   `R·V = 2(N̂·L)(N̂·V) − L·V` without forming `R`; with two-sided lighting the sign of
 //!   `N̂·V` is folded into `1/‖N‖`;
@@ -35,7 +38,8 @@
 //!   are inlined as vector code (found through the hidden [`PowerKernel::shape`], and
 //!   compiled only for the kernel type's own shape, `PowerKernel::SHAPE_KIND`); the two
 //!   polynomial ones in the same operations and order as their `pow_block`, so with the
-//!   same bits (about 30 and 34 operations per register); every other kernel runs its own
+//!   same bits (23 and 26 operations per register on AVX-512, 26 and 29 on the others: see
+//!   [`poly`]); every other kernel runs its own
 //!   `pow_block` on the lanes (stored to a 16-lane block and loaded back).
 //!
 //! **The rare cases are not on this path.** A sample goes to the per-sample path
@@ -65,7 +69,10 @@ use super::rare;
 use super::scene::{BIG, PREPARED, Prepared, Scene, TINY, Weights, prepare};
 use super::{Samples, Soa3, SoaRgb, SoaRgbMut};
 use crate::Viewer;
-use crate::power::poly::{EXP2_FAST, EXP2_FINE, FRAC_1_SQRT_2_BITS, LOG2_FAST, LOG2_FINE, LOG2_ZERO, MAGIC};
+use crate::power::poly::{
+    EXP2_FAST, EXP2_FINE, FRAC_1_SQRT_2_BITS, LOG2_FAST, LOG2_FINE, LOG2_ZERO, MAGIC, MANTISSA_BITS, ONE_BITS,
+    SCALE_BIAS,
+};
 use crate::power::{PolyWide, PowerKernel, Shape};
 
 /// The largest number of samples per iteration (`W·U`), for the tail's buffers.
@@ -216,11 +223,15 @@ fn by_shape<I: Isa, const U: usize, K: PowerKernel, const A: bool>(
             _ => mismatch(scene, kernel, samples, out),
         },
         Shape::KIND_POLY_FAST => match kernel.shape() {
-            Shape::PolyFast { n } => run::<I, U, K, POW_POLY_FAST, A>(isa, scene, kernel, (0, n), samples, out),
+            Shape::PolyFast { n } => {
+                run::<I, U, K, POW_POLY_FAST, A>(isa, scene, kernel, (u32::from(n < 1.0), n), samples, out)
+            }
             _ => mismatch(scene, kernel, samples, out),
         },
         Shape::KIND_POLY_FINE => match kernel.shape() {
-            Shape::PolyFine { n } => run::<I, U, K, POW_POLY_FINE, A>(isa, scene, kernel, (0, n), samples, out),
+            Shape::PolyFine { n } => {
+                run::<I, U, K, POW_POLY_FINE, A>(isa, scene, kernel, (u32::from(n < 1.0), n), samples, out)
+            }
             _ => mismatch(scene, kernel, samples, out),
         },
         _ => match kernel.shape() {
@@ -228,8 +239,12 @@ fn by_shape<I: Isa, const U: usize, K: PowerKernel, const A: bool>(
             Shape::IntegerWide { n, below } => {
                 run::<I, U, K, POW_INTEGER_WIDE, A>(isa, scene, kernel, (n, below), samples, out);
             }
-            Shape::PolyFast { n } => run::<I, U, K, POW_POLY_FAST, A>(isa, scene, kernel, (0, n), samples, out),
-            Shape::PolyFine { n } => run::<I, U, K, POW_POLY_FINE, A>(isa, scene, kernel, (0, n), samples, out),
+            Shape::PolyFast { n } => {
+                run::<I, U, K, POW_POLY_FAST, A>(isa, scene, kernel, (u32::from(n < 1.0), n), samples, out)
+            }
+            Shape::PolyFine { n } => {
+                run::<I, U, K, POW_POLY_FINE, A>(isa, scene, kernel, (u32::from(n < 1.0), n), samples, out)
+            }
             Shape::Opaque => run::<I, U, K, POW_OPAQUE, A>(isa, scene, kernel, opaque, samples, out),
         },
     }
@@ -261,10 +276,21 @@ fn rsqrt<I: Isa>(isa: I, x: I::F) -> I::F {
     isa.mul(y, isa.fnmadd(isa.mul(h, y), y, isa.splat(1.5)))
 }
 
-/// Bit `i` set where lane `i` of `x` is in `[TINY, ∞)` (false for NaN).
+/// Adds a keep-test: `m` into the mask `ok` where the instruction set has the room
+/// ([`Isa::ROOM`]), else into the bits `fine`.
 #[inline(always)]
-fn ordinary_len2<I: Isa>(isa: I, x: I::F) -> u32 {
-    isa.bits(isa.and(isa.ge(x, isa.splat(TINY)), isa.lt(x, isa.splat(f32::INFINITY))))
+fn keep_if<I: Isa>(isa: I, ok: &mut I::M, fine: &mut u32, m: I::M) {
+    if I::ROOM {
+        *ok = isa.and(*ok, m);
+    } else {
+        *fine &= isa.bits(m);
+    }
+}
+
+/// Set where lane `i` of `x` is in `[TINY, ∞)` (false for NaN).
+#[inline(always)]
+fn ordinary_len2<I: Isa>(isa: I, x: I::F) -> I::M {
+    isa.and(isa.ge(x, isa.splat(TINY)), isa.lt(x, isa.splat(f32::INFINITY)))
 }
 
 /// `x^n` for every element by repeated squaring over the bits of `n`, with `mul` the
@@ -343,40 +369,49 @@ fn horner<I: Isa, const N: usize>(isa: I, c: &[f32; N], t: I::F) -> I::F {
 
 /// [`PolyFast`](crate::power::PolyFast) / [`PolyFine`](crate::power::PolyFine)'s
 /// `clamp(x, 0, 1)^n = exp2(n·log2 x)` in registers, the same operations in the same order
-/// as their `pow_block` (see `src/power/poly.rs` for the reduction), so the same bits for
-/// every finite `x` (`tests/batch_register_kernels.rs` checks it on every loop):
-/// `log2` from the bit split `x = 2^e·(1 + u)` and a degree-`L` polynomial, `exp2` from
-/// `2^k` built in the exponent field and a degree-`E` polynomial; about 30 operations per
-/// register for [`PolyFast`](crate::power::PolyFast), 34 for
-/// [`PolyFine`](crate::power::PolyFine), integer ones included.
-///
-/// `max`/`min` clamp where the kernels call `f32::clamp`: they differ only for NaN (not on
-/// this path) and in the sign of a zero, which `x > 0` and `2^(±0)` do not see.
+/// as their `pow_block` (see `src/power/poly.rs`, `pow_f32`, for the reduction and why each
+/// step may be left out), so the same bits for every finite `x`
+/// (`tests/batch_register_kernels.rs` checks it on every loop): the clamp on the bits as
+/// integers, `log2` from the bit split `x = 2^e·(1 + u)` and a degree-`L` polynomial, `exp2`
+/// from `2^k` built in the exponent field and a degree-`E` polynomial, the flush below
+/// `2⁻¹²⁶` as a zeroing mask. About 26 operations per register for
+/// [`PolyFast`](crate::power::PolyFast) (7 of them integer), 29 for
+/// [`PolyFine`](crate::power::PolyFine); for `n < 1` two more (the test for `x = 0`).
 #[inline(always)]
-fn poly<I: Isa, const L: usize, const E: usize>(isa: I, n: f32, lp: &[f32; L], ep: &[f32; E], x: I::F) -> I::F {
-    let zero = isa.splat(0.0);
+fn poly<I: Isa, const L: usize, const E: usize>(
+    isa: I,
+    (small, n): (bool, f32),
+    lp: &[f32; L],
+    ep: &[f32; E],
+    x: I::F,
+) -> I::F {
     let one = isa.splat(1.0);
-    let x = isa.min(isa.max(x, zero), one);
-    // log2: e = (bits − bits(1/√2)) >> 23 (arithmetic), m = bits − (e << 23), u = m − 1.
-    let bits = isa.to_bits(x);
-    let e = isa.shr23(isa.sub_i(bits, isa.splat_i(FRAC_1_SQRT_2_BITS as i32)));
-    let u = isa.sub(isa.of_bits(isa.sub_i(bits, isa.shl23(e))), one);
-    let l = mad(isa, u, horner(isa, lp, u), isa.to_f32(e));
-    let l = isa.select(isa.gt(x, zero), l, isa.splat(LOG2_ZERO));
+    let b = isa.min_i(isa.max_i(isa.to_bits(x), isa.splat_i(0)), isa.splat_i(ONE_BITS));
+    // log2: d = bits − bits(1/√2), e = d >> 23 (arithmetic), 1 + u = bits(1/√2) + (d mod 2²³).
+    let d = isa.sub_i(b, isa.splat_i(FRAC_1_SQRT_2_BITS as i32));
+    let e = isa.shr23(d);
+    let m = isa.add_i(isa.and_i(d, isa.splat_i(MANTISSA_BITS)), isa.splat_i(FRAC_1_SQRT_2_BITS as i32));
+    let u = isa.sub(isa.of_bits(m), one);
+    let mut l = mad(isa, u, horner(isa, lp, u), isa.to_f32(e));
+    if small {
+        l = isa.select(isa.gt(isa.of_bits(b), isa.splat(0.0)), l, isa.splat(LOG2_ZERO));
+    }
     let y = isa.mul(isa.splat(n), l);
     // exp2 for y ≤ 0: k = round(y) through 1.5·2²³, f = y − k, 2^k in the exponent field.
-    let yc = isa.min(isa.max(y, isa.splat(-126.0)), zero);
+    let yc = isa.max(y, isa.splat(-126.0));
     let t = isa.add(yc, isa.splat(MAGIC));
     let k = isa.sub(t, isa.splat(MAGIC));
     let f = isa.sub(yc, k);
     let q = mad(isa, f, horner(isa, ep, f), one);
-    let kb = isa.sub_i(isa.to_bits(t), isa.splat_i(MAGIC.to_bits() as i32));
-    let scale = isa.of_bits(isa.shl23(isa.add_i(kb, isa.splat_i(127))));
-    isa.keep(isa.ge(y, isa.splat(-126.0)), isa.mul(q, scale))
+    // q·2^k, k ∈ [−126, 0], is normal wherever it is kept (`f ≥ 0`, so `q ≥ 1`, at k = −126):
+    // the product is exact, and AVX-512's `vscalefps` from `k` gives the same bits.
+    let scale = isa.of_bits(isa.shl23(isa.sub_i(isa.to_bits(t), isa.splat_i(SCALE_BIAS))));
+    isa.mul_pow2_keep(isa.ge(y, isa.splat(-126.0)), q, k, scale)
 }
 
 /// `clamp(x, 0, 1)^n` for the kernel selected by `P` (finite `x`); `pw` is `(n, below)` for
-/// the integer kernels, `(0, n)` for the polynomial ones.
+/// the integer kernels, `(n < 1, n)` for the polynomial ones (whether `x = 0` needs its
+/// test: a flag set once per call, not a float compare per register).
 #[inline(always)]
 fn pow<I: Isa, const U: usize, K: PowerKernel, const P: u8>(
     isa: I,
@@ -391,9 +426,9 @@ fn pow<I: Isa, const U: usize, K: PowerKernel, const P: u8>(
         let mut r = x;
         for u in 0..U {
             r[u] = if P == POW_POLY_FAST {
-                poly::<I, 5, 3>(isa, below, &LOG2_FAST, &EXP2_FAST, x[u])
+                poly::<I, 5, 3>(isa, (n != 0, below), &LOG2_FAST, &EXP2_FAST, x[u])
             } else {
-                poly::<I, 6, 5>(isa, below, &LOG2_FINE, &EXP2_FINE, x[u])
+                poly::<I, 6, 5>(isa, (n != 0, below), &LOG2_FINE, &EXP2_FINE, x[u])
             };
         }
         return r;
@@ -445,15 +480,28 @@ fn block<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool, con
     let one = isa.splat(1.0);
     let [nx, ny, nz] = r.n;
     let mut inv = [zero; U];
-    let mut fine = [0; U];
+    // The lanes kept so far, as masks (one `and` per test; turned into bits once, after the
+    // light loop); `fine` holds the bit-level ones.
+    let mut ok = [isa.ge(zero, zero); U];
+    let mut fine = [u32::MAX; U];
     for u in 0..U {
         let l2 = isa.fmadd(nx[u], nx[u], isa.fmadd(ny[u], ny[u], isa.mul(nz[u], nz[u])));
-        fine[u] = ordinary_len2(isa, l2);
+        if I::ROOM {
+            ok[u] = ordinary_len2(isa, l2);
+        } else {
+            fine[u] = isa.bits(ordinary_len2(isa, l2));
+        }
         inv[u] = rsqrt(isa, l2);
     }
-    // V per lane (a local viewer) or broadcast.
+    // V per lane (a local viewer) or broadcast, as `V = dv·rv` (`dv = eye − p`, `rv =
+    // 1/‖dv‖`; an infinite viewer has `dv = V`, `rv = 1`). `V` itself is formed only where
+    // `N̂·V` or Phong's `L·V` need it: a sum `X + V` is `fma(dv, rv, X)` (three products
+    // fewer per sample; with `rv = 1` the same bits as the sum).
     let mut v = [[isa.splat(ctx.v[0]); U], [isa.splat(ctx.v[1]); U], [isa.splat(ctx.v[2]); U]];
+    let mut dv = v;
+    let mut rv = [one; U];
     if !S && let Some(eye) = ctx.eye {
+        let need_v = ctx.two_sided || (ctx.specular_on && ctx.phong) || !I::ROOM;
         for u in 0..U {
             let d = [
                 isa.sub(isa.splat(eye[0]), r.p[0][u]),
@@ -461,12 +509,20 @@ fn block<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool, con
                 isa.sub(isa.splat(eye[2]), r.p[2][u]),
             ];
             let d2 = dot3(isa, d, d);
-            fine[u] &= ordinary_len2(isa, d2);
-            let rv = rsqrt(isa, d2);
+            keep_if(isa, &mut ok[u], &mut fine[u], ordinary_len2(isa, d2));
+            rv[u] = rsqrt(isa, d2);
             for c in 0..3 {
-                v[c][u] = isa.mul(d[c], rv);
+                dv[c][u] = d[c];
+                if need_v {
+                    v[c][u] = isa.mul(d[c], rv[u]);
+                }
             }
         }
+    }
+    if !I::ROOM {
+        // `fma(V, 1, X)` is `X + V` (the same bits), and `eye − p` is not kept.
+        dv = v;
+        rv = [one; U];
     }
     let v_at = |u: usize| [v[0][u], v[1][u], v[2][u]];
     let mut ndv = [zero; U];
@@ -479,7 +535,7 @@ fn block<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool, con
         for u in 0..U {
             // The side is the sign of N̂·V, folded into 1/‖N‖ (so into every N̂·X below).
             let back = isa.lt(ndv[u], zero);
-            fine[u] &= isa.bits(isa.ge(isa.abs(ndv[u]), isa.splat(EDGE)));
+            keep_if(isa, &mut ok[u], &mut fine[u], isa.ge(isa.abs(ndv[u]), isa.splat(EDGE)));
             if ctx.back_material {
                 fine[u] &= !isa.bits(back);
             }
@@ -523,7 +579,7 @@ fn block<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool, con
                     isa.sub(isa.splat(lp.l[2]), r.p[2][u]),
                 ];
                 let d2 = dot3(isa, d, d);
-                fine[u] &= ordinary_len2(isa, d2);
+                keep_if(isa, &mut ok[u], &mut fine[u], ordinary_len2(isa, d2));
                 let rl = rsqrt(isa, d2);
                 for c in 0..3 {
                     l[c][u] = isa.mul(d[c], rl);
@@ -545,12 +601,17 @@ fn block<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool, con
                     let inside = isa.and(isa.ge(c[u], isa.splat(cos_cut)), isa.gt(c[u], zero));
                     f[u] = isa.mul(f[u], isa.keep(inside, pc[u]));
                     // At the cone's edge the two paths' rounding may decide differently.
-                    fine[u] &= isa.bits(isa.ge(isa.abs(isa.sub(c[u], isa.splat(cos_cut))), isa.splat(EDGE)));
+                    keep_if(
+                        isa,
+                        &mut ok[u],
+                        &mut fine[u],
+                        isa.ge(isa.abs(isa.sub(c[u], isa.splat(cos_cut))), isa.splat(EDGE)),
+                    );
                 }
             }
             if per_sample_f {
                 for u in 0..U {
-                    fine[u] &= isa.bits(isa.le(f[u], isa.splat(BIG)));
+                    keep_if(isa, &mut ok[u], &mut fine[u], isa.le(f[u], isa.splat(BIG)));
                 }
             }
             for u in 0..U {
@@ -560,9 +621,13 @@ fn block<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool, con
                     base[u] = if ctx.phong {
                         isa.fmsub(isa.mul(ndl[u], isa.splat(2.0)), ndv[u], dot3(isa, lu, v_at(u)))
                     } else {
-                        let s = [isa.add(lu[0], v[0][u]), isa.add(lu[1], v[1][u]), isa.add(lu[2], v[2][u])];
+                        let s = [
+                            isa.fmadd(dv[0][u], rv[u], lu[0]),
+                            isa.fmadd(dv[1][u], rv[u], lu[1]),
+                            isa.fmadd(dv[2][u], rv[u], lu[2]),
+                        ];
                         let s2 = dot3(isa, s, s);
-                        fine[u] &= isa.bits(isa.ge(s2, isa.splat(NEAR_OPPOSITE)));
+                        keep_if(isa, &mut ok[u], &mut fine[u], isa.ge(s2, isa.splat(NEAR_OPPOSITE)));
                         isa.mul(isa.mul(dot3(isa, [nx[u], ny[u], nz[u]], s), inv[u]), rsqrt(isa, s2))
                     };
                 }
@@ -580,12 +645,12 @@ fn block<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool, con
                         }
                         (None, false) => {
                             let s = [
-                                isa.add(isa.splat(lp.l[0]), v[0][u]),
-                                isa.add(isa.splat(lp.l[1]), v[1][u]),
-                                isa.add(isa.splat(lp.l[2]), v[2][u]),
+                                isa.fmadd(dv[0][u], rv[u], isa.splat(lp.l[0])),
+                                isa.fmadd(dv[1][u], rv[u], isa.splat(lp.l[1])),
+                                isa.fmadd(dv[2][u], rv[u], isa.splat(lp.l[2])),
                             ];
                             let s2 = dot3(isa, s, s);
-                            fine[u] &= isa.bits(isa.ge(s2, isa.splat(NEAR_OPPOSITE)));
+                            keep_if(isa, &mut ok[u], &mut fine[u], isa.ge(s2, isa.splat(NEAR_OPPOSITE)));
                             isa.mul(isa.mul(dot3(isa, [nx[u], ny[u], nz[u]], s), inv[u]), rsqrt(isa, s2))
                         }
                     };
@@ -619,7 +684,7 @@ fn block<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool, con
             for u in 0..U {
                 // At the gate's edge (N̂·L ≈ 0) the two paths' rounding may decide
                 // differently, and the highlight need not be small there.
-                fine[u] &= isa.bits(isa.ge(isa.abs(ndl[u]), isa.splat(EDGE)));
+                keep_if(isa, &mut ok[u], &mut fine[u], isa.ge(isa.abs(ndl[u]), isa.splat(EDGE)));
                 // The gate: no highlight where N·L ≤ 0.
                 let mut p = isa.keep(isa.gt(ndl[u], zero), p[u]);
                 if per_sample_f {
@@ -633,6 +698,11 @@ fn block<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool, con
                     diff[ch][u] = isa.fmadd(isa.splat(ws[ch]), p, diff[ch][u]);
                 }
             }
+        }
+    }
+    if I::ROOM {
+        for u in 0..U {
+            fine[u] &= isa.bits(ok[u]);
         }
     }
     let mut o = diff;

@@ -28,6 +28,7 @@ impl Isa for V4 {
     type I = __m512i;
     const W: usize = 16;
     const FMA: bool = true;
+    const ROOM: bool = false;
 
     #[inline(always)]
     fn vectorize<Op: Body>(self, op: Op) -> Op::Output {
@@ -173,6 +174,23 @@ impl Isa for V4 {
     fn to_f32(self, a: __m512i) -> __m512 {
         self.avx512f._mm512_cvtepi32_ps(a)
     }
+    #[inline(always)]
+    fn max_i(self, a: __m512i, b: __m512i) -> __m512i {
+        self.avx512f._mm512_max_epi32(a, b)
+    }
+    #[inline(always)]
+    fn min_i(self, a: __m512i, b: __m512i) -> __m512i {
+        self.avx512f._mm512_min_epi32(a, b)
+    }
+    #[inline(always)]
+    fn and_i(self, a: __m512i, b: __m512i) -> __m512i {
+        self.avx512f._mm512_and_si512(a, b)
+    }
+    /// `vscalefps` with a zeroing mask: `a·2^⌊k⌋`, exact where the result is normal.
+    #[inline(always)]
+    fn mul_pow2_keep(self, m: __mmask16, a: __m512, k: __m512, _p2: __m512) -> __m512 {
+        self.avx512f._mm512_maskz_scalef_ps(m, a, k)
+    }
 }
 
 impl Isa for V3 {
@@ -182,6 +200,7 @@ impl Isa for V3 {
     type I = __m256i;
     const W: usize = 8;
     const FMA: bool = true;
+    const ROOM: bool = false;
 
     #[inline(always)]
     fn vectorize<Op: Body>(self, op: Op) -> Op::Output {
@@ -324,5 +343,17 @@ impl Isa for V3 {
     #[inline(always)]
     fn to_f32(self, a: __m256i) -> __m256 {
         self.avx._mm256_cvtepi32_ps(a)
+    }
+    #[inline(always)]
+    fn max_i(self, a: __m256i, b: __m256i) -> __m256i {
+        self.avx2._mm256_max_epi32(a, b)
+    }
+    #[inline(always)]
+    fn min_i(self, a: __m256i, b: __m256i) -> __m256i {
+        self.avx2._mm256_min_epi32(a, b)
+    }
+    #[inline(always)]
+    fn and_i(self, a: __m256i, b: __m256i) -> __m256i {
+        self.avx2._mm256_and_si256(a, b)
     }
 }
