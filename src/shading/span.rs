@@ -33,11 +33,14 @@
 //!   from a table of [`PhongTriangle`](super::PhongTriangle)s prepared once per mesh.
 
 use super::phong_shading::PhongShading;
+use super::phong_triangle::PhongTriangle;
 use super::scheme::Prepared;
 use super::triangle::CANCELLED;
-use crate::batch::{BatchError, PreparedScene, Samples, SceneRef, Soa3, Soa3Mut, SoaRgb, SoaRgbMut};
+use crate::batch::{
+    BatchError, Corners, Geometry, Input, Loop, PreparedScene, SceneRef, Soa3, Soa3Mut, SoaRgb, SoaRgbMut,
+};
 use crate::power::{Exact, PowerKernel, Precision};
-use crate::{Lighting, Rgb, ShadeParts, Source, Viewer};
+use crate::{Rgb, ShadeParts};
 use glam::Vec3;
 
 /// Samples a Phong-shaded span interpolates per batch call: 1024 on 64-bit targets, 256
@@ -120,18 +123,6 @@ impl<'a> Span<'a> {
     pub fn with_specular(self, specular: SoaRgb<'a>) -> Span<'a> {
         Span { specular: Some(specular), ..self }
     }
-
-    /// Samples `start..end` of every slice (lengths already checked; empty slices otherwise,
-    /// never a panic: `no-panic/` proves the span entry points).
-    fn slice(&self, start: usize, end: usize) -> Span<'a> {
-        let cut = |x: &'a [f32]| x.get(start..end).unwrap_or_default();
-        let c = |s: SoaRgb<'a>| SoaRgb { r: cut(s.r), g: cut(s.g), b: cut(s.b) };
-        Span {
-            bary: Soa3 { x: cut(self.bary.x), y: cut(self.bary.y), z: cut(self.bary.z) },
-            diffuse: self.diffuse.map(c),
-            specular: self.specular.map(c),
-        }
-    }
 }
 
 impl<'a> From<Soa3<'a>> for Span<'a> {
@@ -183,6 +174,20 @@ impl Prepared<'_> {
     /// # Ok::<(), Box<dyn std::error::Error>>(())
     /// ```
     pub fn shade_span<K: PowerKernel>(&self, kernel: &K, span: Span<'_>, out: SoaRgbMut<'_>) -> Result<(), BatchError> {
+        self.shade_span_on(Loop::Auto, kernel, span, out).map(|_| ())
+    }
+
+    /// [`shade_span`](Prepared::shade_span) on a chosen [`Loop`] (Phong shading; flat and
+    /// Gouraud shading use none); `Ok(false)` (after shading with [`Loop::Auto`]) if that
+    /// loop is not available (not part of the stable API).
+    #[doc(hidden)]
+    pub fn shade_span_on<K: PowerKernel>(
+        &self,
+        which: Loop,
+        kernel: &K,
+        span: Span<'_>,
+        out: SoaRgbMut<'_>,
+    ) -> Result<bool, BatchError> {
         check_lengths(&span, &out)?;
         match self {
             Prepared::Flat(f) => {
@@ -190,19 +195,18 @@ impl Prepared<'_> {
                     (None, None) => fill(f.color(), out),
                     _ => flat_textured(&f.parts, &span, out),
                 }
-                Ok(())
+                Ok(true)
             }
             Prepared::Gouraud(g) => {
                 match (span.diffuse, span.specular) {
                     (None, None) => gouraud(g.colors(), span.bary, out),
                     _ => gouraud_textured(&g.parts, &span, out),
                 }
-                Ok(())
+                Ok(true)
             }
             Prepared::Phong(p) => {
-                // The scene prepared once per span, not per chunk.
                 let scene = SceneRef::new(&p.lighting, &p.material, kernel)?;
-                phong(p, span, out, |s, o| scene.shade(s, o))
+                Ok(phong(p, span, out, |s, o| scene.shade_source(which, s, o)))
             }
         }
     }
@@ -235,7 +239,8 @@ impl Prepared<'_> {
             Prepared::Phong(p) => {
                 let kernel = precision.kernel(p.material.shininess());
                 let scene = SceneRef::with_kernel(&p.lighting, &p.material, &kernel)?;
-                phong(p, span, out, |s, o| scene.shade(s, o))
+                phong(p, span, out, |s, o| scene.shade_source(Loop::Auto, s, o));
+                Ok(())
             }
             // The kernel is not used by flat and Gouraud shading.
             _ => self.shade_span(&Exact::new(1.0), span, out),
@@ -285,7 +290,8 @@ impl Prepared<'_> {
         match self {
             Prepared::Phong(p) if same_scene(p, scene) => {
                 check_lengths(&span, &out)?;
-                phong(p, span, out, |s, o| scene.shade(s, o))
+                phong(p, span, out, |s, o| scene.shade_source(Loop::Auto, s, o));
+                Ok(())
             }
             _ => self.shade_span(scene.kernel(), span, out),
         }
@@ -392,12 +398,6 @@ fn check_lengths(span: &Span<'_>, out: &SoaRgbMut<'_>) -> Result<(), BatchError>
     crate::batch::same_lengths(expected, &lengths)
 }
 
-/// Whether the batch loop reads positions: a point (or spot) light, or a local eye.
-fn needs_positions(lighting: &Lighting<'_>) -> bool {
-    matches!(lighting.viewer(), Viewer::Local(_))
-        || lighting.lights().iter().any(|l| matches!(l.source(), Source::Point { .. }))
-}
-
 /// Flat shading: the face colour everywhere.
 fn fill(c: Rgb, out: SoaRgbMut<'_>) {
     out.r.fill(c.r);
@@ -433,11 +433,6 @@ fn textured(ambient: f32, diffuse: f32, specular: f32, a_d: Option<&[f32]>, a_s:
     let d = a_d.map_or(diffuse, |a| at(a, i) * diffuse);
     let s = a_s.map_or(specular, |a| at(a, i) * specular);
     ambient + d + s
-}
-
-/// `x[start..end]` of an output (in range; empty otherwise, never a panic: `no-panic/`).
-fn cut(x: &mut [f32], start: usize, end: usize) -> &mut [f32] {
-    x.get_mut(start..end).unwrap_or_default()
 }
 
 /// Sample `i` of a slice: in range wherever it is called (the lengths are checked first);
@@ -484,60 +479,19 @@ fn gouraud_textured(parts: &[ShadeParts; 3], span: &Span<'_>, out: SoaRgbMut<'_>
     }
 }
 
-/// Spans up to this long use buffers of this size instead of [`SPAN_CHUNK`]: zeroing the
-/// 6 KiB of the full-size buffers costs more than shading a few samples (most triangles
-/// of a detailed mesh cover a few dozen pixels).
-const SHORT: usize = 64;
-
-/// Phong shading: interpolate [`SPAN_CHUNK`] normals (and positions if needed) into stack
-/// buffers, then `shade` them through the batch.
+/// Phong shading: the span's weights and the triangle's constants straight to the batch
+/// loop, which forms `N` and (where the scene reads them) `P` in registers
+/// ([`Geometry::Triangle`]), the same bits as interpolating them into buffers first.
+/// (Positions are formed only where the scene reads them: the loop drops them otherwise.)
 fn phong(
     p: &PhongShading<'_>,
     span: Span<'_>,
     out: SoaRgbMut<'_>,
-    shade: impl FnMut(Samples<'_>, SoaRgbMut<'_>) -> Result<(), BatchError>,
-) -> Result<(), BatchError> {
-    if span.bary.x.len() <= SHORT {
-        phong_chunks::<SHORT>(p, span, out, shade)
-    } else {
-        phong_chunks::<SPAN_CHUNK>(p, span, out, shade)
-    }
-}
-
-/// [`phong`] with buffers of `N` samples.
-fn phong_chunks<const N: usize>(
-    p: &PhongShading<'_>,
-    span: Span<'_>,
-    out: SoaRgbMut<'_>,
-    mut shade: impl FnMut(Samples<'_>, SoaRgbMut<'_>) -> Result<(), BatchError>,
-) -> Result<(), BatchError> {
-    let with_positions = needs_positions(&p.lighting);
-    let mut n = [[0.0_f32; N]; 3];
-    let mut q = [[0.0_f32; N]; 3];
-    let len = span.bary.x.len();
-    let mut start = 0;
-    while start < len {
-        let m = (len - start).min(N);
-        let end = start + m;
-        let chunk = span.slice(start, end);
-        let w = [chunk.bary.x, chunk.bary.y, chunk.bary.z];
-        {
-            let ([nx, ny, nz], [qx, qy, qz]) = (&mut n, &mut q);
-            let q = with_positions.then_some([&mut qx[..m], &mut qy[..m], &mut qz[..m]]);
-            interpolate_chunk(p, w, [&mut nx[..m], &mut ny[..m], &mut nz[..m]], q);
-        }
-        let positions = with_positions.then(|| Soa3 { x: &q[0][..m], y: &q[1][..m], z: &q[2][..m] });
-        let samples = Samples {
-            normals: Soa3 { x: &n[0][..m], y: &n[1][..m], z: &n[2][..m] },
-            positions,
-            diffuse: chunk.diffuse,
-            specular: chunk.specular,
-        };
-        let chunk = SoaRgbMut { r: cut(out.r, start, end), g: cut(out.g, start, end), b: cut(out.b, start, end) };
-        shade(samples, chunk)?;
-        start = end;
-    }
-    Ok(())
+    shade: impl FnOnce(Input<'_>, SoaRgbMut<'_>) -> bool,
+) -> bool {
+    let corners = Corners::of(&PhongTriangle::from_parts(p.normals, p.face, p.positions));
+    let geometry = Geometry::Triangle { corners: &corners, bary: span.bary, positions: true };
+    shade(Input { geometry, diffuse: span.diffuse, specular: span.specular }, out)
 }
 
 /// The normals (and positions if `q` is given) of one chunk, compiled for AVX-512, AVX2 and
@@ -634,7 +588,7 @@ pub(super) fn interpolate_normals(normals: &[Vec3; 3], face: Vec3, w: [&[f32]; 3
 mod tests {
     use super::*;
     use crate::shading::{Scheme, Triangle};
-    use crate::{Light, Material};
+    use crate::{Light, Lighting, Material, Viewer};
 
     /// The span of `N` samples (arrays: these tests also run without `std`).
     fn run<const N: usize>(p: &Prepared<'_>, w: [&[f32; N]; 3]) -> [Rgb; N] {
