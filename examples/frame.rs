@@ -103,6 +103,9 @@ fn main() -> Result<(), Box<dyn Error>> {
     // Each path keeps its frame buffers from round to round, as a renderer does.
     let mut naive = frame::NaiveFrame::default();
     let mut ours = frame::CrateFrame::new(&scene);
+    let mut first_rounds = Vec::new();
+    let mut first = frame::CrateFrame::new(&scene);
+    first.interpolate_first = true;
     #[cfg(feature = "rayon")]
     let mut par_rounds = Vec::new();
     #[cfg(feature = "rayon")]
@@ -120,6 +123,9 @@ fn main() -> Result<(), Box<dyn Error>> {
         let mut s = Stages { raster, ..Stages::default() };
         frame::crate_path(&scene, &vis, &mut s, frame::CHOOSE_FROM, &mut ours);
         crate_rounds.push(s);
+        let mut s = Stages { raster, ..Stages::default() };
+        frame::crate_path(&scene, &vis, &mut s, frame::CHOOSE_FROM, &mut first);
+        first_rounds.push(s);
         #[cfg(feature = "rayon")]
         {
             let mut s = Stages { raster, ..Stages::default() };
@@ -166,6 +172,12 @@ fn main() -> Result<(), Box<dyn Error>> {
         (na[0] + na[5]) / (cr[0] + cr[5]),
         na[3] / (cr[1] + cr[2] + cr[3])
     );
+    let fr = medians(&first_rounds);
+    row("(b′) as (b), every material through `interpolate_many` + `shade` (buffers)", fr);
+    println!("(b′)/(b) after raster: {:.2}", fr[5] / cr[5]);
+    if first.out != *ours {
+        return Err("path (b′)'s bytes differ from (b)'s".into());
+    }
     #[cfg(feature = "rayon")]
     {
         let pr = medians(&par_rounds);

@@ -255,6 +255,11 @@ pub struct NaiveFrame {
     linear: Vec<Rgb>,
     /// The last frame's bytes, `[r, g, b, ...]`.
     pub out: Vec<u8>,
+    /// Interpolate every material's normals and positions into buffers first
+    /// ([`PhongTriangle::interpolate_many`], then [`PreparedScene::shade`]) instead of in
+    /// the batch loop ([`PreparedScene::shade_triangles`]): the path before it, kept for
+    /// comparison (the same bytes).
+    pub interpolate_first: bool,
 }
 
 /// Path (a): per pixel, exact Phong shading with `Lighting::shade`, then `Srgb8::from_linear`,
@@ -517,6 +522,21 @@ impl Gather {
     fn flush(&mut self, scene: &Scene, k: usize, prepared: &PreparedScene<'_>, out: &mut Out<'_>) {
         let n = self.len;
         let textured = scene.textured[k];
+        if !textured && !out.interpolate_first {
+            // Untextured: the normals and positions formed inside the batch loop, from the
+            // table and the weights.
+            let [r, g, b] = &mut out.rgb;
+            prepared
+                .shade_triangles(
+                    &scene.table,
+                    &self.ids[..n],
+                    Span::new(soa(&self.bary, n)),
+                    SoaRgbMut { r: &mut r[..n], g: &mut g[..n], b: &mut b[..n] },
+                )
+                .unwrap();
+            self.finish(out);
+            return;
+        }
         {
             let [nx, ny, nz] = &mut self.normals;
             let [px, py, pz] = &mut self.positions;
@@ -550,6 +570,14 @@ impl Gather {
         }
         let [r, g, b] = &mut out.rgb;
         prepared.shade(samples, SoaRgbMut { r: &mut r[..n], g: &mut g[..n], b: &mut b[..n] }).unwrap();
+        self.finish(out);
+    }
+
+    /// Encodes the shaded samples ([`srgb::encode_rgb8`]) and copies each one's bytes to its
+    /// pixel; empties the buffer.
+    fn finish(&mut self, out: &mut Out<'_>) {
+        let n = self.len;
+        let [r, g, b] = &out.rgb;
         let t = Instant::now();
         srgb::encode_rgb8(&r[..n], &g[..n], &b[..n], &mut out.bytes[..n * 3]).unwrap();
         out.encode += t.elapsed();
@@ -574,6 +602,9 @@ struct Out<'a> {
     bytes: Vec<u8>,
     pixels: &'a mut [u8],
     encode: Duration,
+    /// Untextured materials too through `interpolate_many` + `shade` (the path before
+    /// `shade_triangles`, for comparison).
+    interpolate_first: bool,
 }
 
 /// One band's (one thread's) shading state, kept from frame to frame.
@@ -583,6 +614,8 @@ pub struct Band {
     bytes: Vec<u8>,
     /// Texels of a flat- or Gouraud-shaded run.
     albedo: [Vec<f32>; 3],
+    /// See [`CrateFrame::interpolate_first`].
+    interpolate_first: bool,
 }
 
 impl Band {
@@ -592,6 +625,7 @@ impl Band {
             rgb: [vec![0.0; GATHER], vec![0.0; GATHER], vec![0.0; GATHER]],
             bytes: vec![0; GATHER * 3],
             albedo: Default::default(),
+            interpolate_first: false,
         }
     }
 }
@@ -619,6 +653,7 @@ fn shade_pixels(
         bytes: std::mem::take(&mut band.bytes),
         pixels,
         encode: Duration::ZERO,
+        interpolate_first: band.interpolate_first,
     };
     for run in runs {
         let (t, s, n) = (run.triangle, run.start as usize, run.len as usize);
@@ -716,6 +751,11 @@ pub struct CrateFrame<'a> {
     bands: Vec<Band>,
     /// The last frame's bytes, `[r, g, b, ...]`.
     pub out: Vec<u8>,
+    /// Interpolate every material's normals and positions into buffers first
+    /// ([`PhongTriangle::interpolate_many`], then [`PreparedScene::shade`]) instead of in
+    /// the batch loop ([`PreparedScene::shade_triangles`]): the path before it, kept for
+    /// comparison (the same bytes).
+    pub interpolate_first: bool,
 }
 
 impl CrateFrame<'_> {
@@ -723,7 +763,14 @@ impl CrateFrame<'_> {
     /// triangles (which borrow the scene's lights) to the scene.
     pub fn new(_scene: &Scene) -> CrateFrame<'_> {
         let choice = Choice { slot: Vec::new(), prepared: Vec::new(), schemes: [0; 3], asked: 0, asking: Vec::new() };
-        CrateFrame { runs: Vec::new(), count: Vec::new(), choice, bands: Vec::new(), out: Vec::new() }
+        CrateFrame {
+            runs: Vec::new(),
+            count: Vec::new(),
+            choice,
+            bands: Vec::new(),
+            out: Vec::new(),
+            interpolate_first: false,
+        }
     }
 
     /// How many visible triangles the last frame shaded with each scheme (flat, Gouraud,
@@ -759,6 +806,7 @@ pub fn crate_path<'a>(
     if frame.bands.is_empty() {
         frame.bands.push(Band::new(scene.materials.len()));
     }
+    frame.bands[0].interpolate_first = frame.interpolate_first;
     let encode = shade_pixels(scene, vis, &frame.choice, &scenes, &frame.runs, 0, &mut frame.out, &mut frame.bands[0]);
     let t3 = Instant::now();
     *stages = Stages { raster: stages.raster, group: t1 - t0, choose: t2 - t1, shade: t3 - t2 - encode, encode };
@@ -794,6 +842,9 @@ pub fn crate_path_par<'a>(
     let scenes = prepare_scenes(scene, &lighting);
     frame.out.resize(pixels * 3, 0);
     frame.bands.resize_with(BANDS, || Band::new(scene.materials.len()));
+    for b in &mut frame.bands {
+        b.interpolate_first = frame.interpolate_first;
+    }
     let (choice, runs) = (&frame.choice, &frame.runs);
     let encode: Duration = frame
         .out

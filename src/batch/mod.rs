@@ -342,6 +342,40 @@ impl<'a> Samples<'a> {
     pub fn with_specular(self, specular: SoaRgb<'a>) -> Samples<'a> {
         Samples { specular: Some(specular), ..self }
     }
+
+    /// The samples `range` of every slice (lengths already checked equal); empty slices
+    /// if it is out of range (never: no panic path, for the no-panic proof).
+    #[cfg(feature = "rayon")]
+    fn slice(&self, range: core::ops::Range<usize>) -> Samples<'a> {
+        let empty = Soa3 { x: &[], y: &[], z: &[] };
+        self.try_slice(range).unwrap_or(Samples { normals: empty, positions: None, diffuse: None, specular: None })
+    }
+
+    /// [`slice`](Samples::slice), `None` if `range` is out of range of any slice: every
+    /// slice of `Some` has the length `range.len()`, which the optimiser then knows (the
+    /// vector loop's bounds checks go away). Inlined: the loop calls it per iteration.
+    #[cfg(feature = "rayon")]
+    #[inline(always)]
+    fn try_slice(&self, range: core::ops::Range<usize>) -> Option<Samples<'a>> {
+        let cut = |x: &'a [f32]| x.get(range.clone());
+        let v = |s: Soa3<'a>| Some(Soa3 { x: cut(s.x)?, y: cut(s.y)?, z: cut(s.z)? });
+        let c = |s: SoaRgb<'a>| Some(SoaRgb { r: cut(s.r)?, g: cut(s.g)?, b: cut(s.b)? });
+        Some(Samples {
+            normals: v(self.normals)?,
+            positions: match self.positions {
+                Some(x) => Some(v(x)?),
+                None => None,
+            },
+            diffuse: match self.diffuse {
+                Some(x) => Some(c(x)?),
+                None => None,
+            },
+            specular: match self.specular {
+                Some(x) => Some(c(x)?),
+                None => None,
+            },
+        })
+    }
 }
 
 impl<'a> From<Soa3<'a>> for Samples<'a> {
