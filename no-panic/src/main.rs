@@ -7,9 +7,9 @@
 //! symbol disappear; otherwise the link fails and names the wrapper. Built in release with
 //! fat LTO (see Cargo.toml), so the proof covers phong's code *and* everything it calls:
 //! glam, the std or libm maths, slice iteration over the lights, the CPU dispatch of the
-//! sRGB batch encoders, `PhongShading::interpolate`, the batch shading and the span entry
-//! points. `PhongTriangle::interpolate_many` has a wrapper too, guarded only with
-//! `--features pending` until it is free of bounds checks (see its section below and
+//! sRGB batch encoders, `PhongShading::interpolate`, `PhongTriangle::interpolate_many`, the
+//! batch shading and the span entry points, `PreparedScene::shade_triangles`. A wrapper not
+//! yet proved would be guarded only with `--features pending` (none today; see
 //! `find-panics.py`).
 //!
 //! What it proves: for every input (all f32 bit patterns, any slice of lights), these
@@ -222,12 +222,12 @@ fn brdf_sample(b: &phong::brdf::Brdf, n: Vec3, v: Vec3, u: [f32; 2]) -> Option<p
 
 // --- The batch entry points (SoA slices of any lengths, any bits) ----------------------
 //
-// The sRGB batch encoders, `PhongShading::interpolate`, the batch shading entry points (every
-// loop: AVX-512, AVX2, portable; the prepared scene) and the span entry points are proved:
-// their slices are cut with `get` to the lengths the loops check, so no bounds check can
-// panic. `PhongTriangle::interpolate_many` is not yet (`python3 find-panics.py` names its
-// index sites in `interpolate_runs`): its wrapper is guarded only with `--features
-// pending`, a build `.ci/no-panic-check` expects to fail naming exactly it (and the control).
+// The sRGB batch encoders, `PhongShading::interpolate`, `PhongTriangle::interpolate_many`,
+// the batch shading entry points (every loop: AVX-512, AVX2, portable; the prepared scene;
+// normals given or interpolated in the loop from a triangle or a table) and the span entry
+// points are proved: their slices are cut with `get` to the lengths the loops check, so no
+// bounds check can panic. (A wrapper not yet proved is guarded only with `--features
+// pending`, a build `.ci/no-panic-check` expects to fail naming exactly it and the control.)
 
 #[cfg_attr(not(feature = "find-panics"), no_panic)]
 #[cfg_attr(feature = "find-panics", inline(never))]
@@ -293,6 +293,29 @@ fn span_shade_at(p: &Prepared<'_>, q: Precision, span: Span<'_>, out: SoaRgbMut<
 
 #[cfg_attr(not(feature = "find-panics"), no_panic)]
 #[cfg_attr(feature = "find-panics", inline(never))]
+fn span_shade_with(
+    p: &Prepared<'_>,
+    scene: &PreparedScene<'_>,
+    span: Span<'_>,
+    out: SoaRgbMut<'_>,
+) -> Result<(), BatchError> {
+    p.shade_span_with(scene, span, out)
+}
+
+#[cfg_attr(not(feature = "find-panics"), no_panic)]
+#[cfg_attr(feature = "find-panics", inline(never))]
+fn shade_triangles(
+    p: &PreparedScene<'_>,
+    table: &[PhongTriangle],
+    ids: &[u32],
+    span: Span<'_>,
+    out: SoaRgbMut<'_>,
+) -> Result<(), BatchError> {
+    p.shade_triangles(table, ids, span, out)
+}
+
+#[cfg_attr(not(feature = "find-panics"), no_panic)]
+#[cfg_attr(feature = "find-panics", inline(never))]
 fn prepared_scene_shade(p: &PreparedScene<'_>, samples: Samples<'_>, out: SoaRgbMut<'_>) -> Result<(), BatchError> {
     p.shade(samples, out)
 }
@@ -303,8 +326,8 @@ fn interpolate(p: &PhongShading<'_>, bary: Soa3<'_>, n: Soa3Mut<'_>, q: Option<S
     p.interpolate(bary, n, q)
 }
 
-#[cfg_attr(all(feature = "pending", not(feature = "find-panics")), no_panic)]
-#[cfg_attr(any(not(feature = "pending"), feature = "find-panics"), inline(never))]
+#[cfg_attr(not(feature = "find-panics"), no_panic)]
+#[cfg_attr(feature = "find-panics", inline(never))]
 fn interpolate_many(
     table: &[PhongTriangle],
     ids: &[u32],
@@ -420,6 +443,8 @@ fn main() {
     }
     let ps = black_box(PreparedScene::at(&scene, &m, black_box(Precision::Srgb8)));
     acc += f32::from(u8::from(prepared_scene_shade(&ps, full, SoaRgbMut { r: &mut r, g: &mut g, b: &mut bl }).is_ok()));
+    let prep = black_box(Scheme::Phong).prepare(&scene, &m, &t);
+    acc += f32::from(u8::from(span_shade_with(&prep, &ps, span, SoaRgbMut { r: &mut r, g: &mut g, b: &mut bl }).is_ok()));
     let pt = PhongShading::new(&scene, &m, &t);
     let (mut qx, mut qy, mut qz) = (col(0.0), col(0.0), col(0.0));
     let (mut mx, mut my, mut mz) = (col(0.0), col(0.0), col(0.0));
@@ -434,6 +459,9 @@ fn main() {
     let n = Soa3Mut { x: &mut mx, y: &mut my, z: &mut mz };
     acc += f32::from(u8::from(interpolate_many(&table, &ids, bary, n, q).is_ok()));
     acc += my[black_box(1)] + qx[black_box(1)];
+    acc += f32::from(u8::from(
+        shade_triangles(&ps, &table, &ids, span, SoaRgbMut { r: &mut r, g: &mut g, b: &mut bl }).is_ok(),
+    ));
     let mut px8 = black_box(vec![0u8; 4 * len]);
     acc += f32::from(u8::from(srgb_encode_rgb8(&r, &g, &bl, &mut px8[..3 * len]).is_ok()));
     acc += f32::from(u8::from(srgb_encode_rgba8(&r, &g, &bl, black_box(255), &mut px8).is_ok()));

@@ -296,26 +296,29 @@ fn interpolate_runs(
 ) {
     let len = ids.len();
     let [nx, ny, nz] = n;
+    // Every access below is `get`/`get_mut`/`first_chunk` (the lengths are checked equal
+    // first, so none falls back): no panic path is compiled (no-panic/ proves it).
     let mut run = |start: usize, end: usize| {
-        let t = table.get(ids[start] as usize).unwrap_or(&PhongTriangle::MISSING);
+        let t = ids.get(start).and_then(|&i| table.get(i as usize)).unwrap_or(&PhongTriangle::MISSING);
         let mut c = start;
         while c < end {
             // A full block where one fits before the end of the buffers (arrays, so the
             // length is a constant), else the rest of the run.
-            let full =
-                (w[0][c..].first_chunk::<LANES>(), w[1][c..].first_chunk::<LANES>(), w[2][c..].first_chunk::<LANES>());
-            let n = (
-                nx[c..].first_chunk_mut::<LANES>(),
-                ny[c..].first_chunk_mut::<LANES>(),
-                nz[c..].first_chunk_mut::<LANES>(),
-            );
+            let full = (chunk(w[0], c), chunk(w[1], c), chunk(w[2], c));
+            let n = (chunk_mut(nx, c), chunk_mut(ny, c), chunk_mut(nz, c));
             if let ((Some(w0), Some(w1), Some(w2)), (Some(x), Some(y), Some(z))) = (full, n) {
-                block(t, [w0, w1, w2], [x, y, z], q.as_mut().map(|[x, y, z]| [&mut x[c..], &mut y[c..], &mut z[c..]]));
+                block(t, [w0, w1, w2], [x, y, z], q.as_mut().map(|[x, y, z]| [tail(x, c), tail(y, c), tail(z, c)]));
             } else {
-                let w = [&w[0][c..end], &w[1][c..end], &w[2][c..end]];
-                interpolate_normals(&t.normals, t.face, w, [&mut nx[c..end], &mut ny[c..end], &mut nz[c..end]]);
+                let r = c..end;
+                let w = [cut(w[0], r.clone()), cut(w[1], r.clone()), cut(w[2], r.clone())];
+                interpolate_normals(
+                    &t.normals,
+                    t.face,
+                    w,
+                    [cut_mut(nx, r.clone()), cut_mut(ny, r.clone()), cut_mut(nz, r.clone())],
+                );
                 if let Some([qx, qy, qz]) = &mut q {
-                    interpolate(&t.positions, w, [&mut qx[c..end], &mut qy[c..end], &mut qz[c..end]]);
+                    interpolate(&t.positions, w, [cut_mut(qx, r.clone()), cut_mut(qy, r.clone()), cut_mut(qz, r)]);
                 }
             }
             c += LANES;
@@ -341,20 +344,54 @@ fn interpolate_runs(
     }
 }
 
+/// `x[c..c + LANES]` as an array, if in range.
+#[inline(always)]
+fn chunk(x: &[f32], c: usize) -> Option<&[f32; LANES]> {
+    x.get(c..)?.first_chunk::<LANES>()
+}
+
+/// [`chunk`] for an output.
+#[inline(always)]
+fn chunk_mut(x: &mut [f32], c: usize) -> Option<&mut [f32; LANES]> {
+    x.get_mut(c..)?.first_chunk_mut::<LANES>()
+}
+
+/// `x[c..]` of an output (in range; empty otherwise, never a panic).
+#[inline(always)]
+fn tail(x: &mut [f32], c: usize) -> &mut [f32] {
+    x.get_mut(c..).unwrap_or_default()
+}
+
+/// `x[r]` (in range; empty otherwise, never a panic).
+#[inline(always)]
+fn cut(x: &[f32], r: core::ops::Range<usize>) -> &[f32] {
+    x.get(r).unwrap_or_default()
+}
+
+/// [`cut`] for an output.
+#[inline(always)]
+fn cut_mut(x: &mut [f32], r: core::ops::Range<usize>) -> &mut [f32] {
+    x.get_mut(r).unwrap_or_default()
+}
+
 /// Bit `j` set where sample `base + j` (below `ids.len()`) starts a new run: its triangle
 /// is not the one of the sample before it. Sample 0 starts no run (it is the first).
 #[inline(always)]
 fn boundaries(ids: &[u32], base: usize) -> u64 {
     let mut mask = 0;
-    if let Some(before) = base.checked_sub(1).and_then(|b| ids[b..].first_chunk::<64>())
-        && let Some(here) = ids[base..].first_chunk::<64>()
-    {
-        for j in 0..64 {
-            mask |= u64::from(before[j] != here[j]) << j;
+    let before = base.checked_sub(1).and_then(|b| ids.get(b..)).and_then(|s| s.first_chunk::<65>());
+    if let Some(pair) = before {
+        // `pair[j]` is sample `base + j − 1`: a whole word of compares, constant length.
+        for (j, w) in pair.windows(2).enumerate() {
+            mask |= u64::from(w.first() != w.last()) << j;
         }
     } else {
-        for (j, i) in (base..ids.len().min(base + 64)).enumerate() {
-            mask |= u64::from(i > 0 && ids[i - 1] != ids[i]) << j;
+        // The first word (sample `base` = 0 starts no run) or the last, shorter one.
+        let from = base.saturating_sub(1);
+        let part = ids.get(from..ids.len().min(base + 64)).unwrap_or_default();
+        let skip = usize::from(base == 0);
+        for (j, w) in part.windows(2).enumerate() {
+            mask |= u64::from(w.first() != w.last()) << (j + skip);
         }
     }
     mask

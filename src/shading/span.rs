@@ -11,13 +11,15 @@
 //! | [`Gouraud`](super::Gouraud) | `w₀·C₀ + w₁·C₁ + w₂·C₂`, the same operations as `at` |
 //! | [`PhongShading`](super::PhongShading) | `N = Σ wᵢ·nᵢ` (the face normal where it cancels), `P = Σ wᵢ·pᵢ`, then [`batch::shade`](crate::batch::shade) |
 //!
-//! Phong shading interpolates [`SPAN_CHUNK`] samples at a time into stack buffers (one fused
-//! loop the compiler vectorises, compiled for AVX-512, AVX2 and the baseline and picked at
-//! run time like the batch loop; the same operations in the same order as
-//! [`Triangle::normal_at`](super::Triangle::normal_at), so the cancelling-normal test picks
-//! the face normal for exactly the same samples) and hands each chunk to the batch loop,
-//! which normalises `N`. Positions are interpolated only when the scene reads them (a point
-//! or spot light, or a [`Viewer::Local`] eye).
+//! Phong shading hands the weights and the triangle's constants (unit vertex normals, face
+//! normal, corners) to the batch loop, which forms `N` and, only where the scene reads
+//! positions (a point or spot light, or a [`Viewer::Local`](crate::Viewer::Local) eye), `P`
+//! in registers before the light loop: separate multiplies and adds in the order of
+//! [`Triangle::normal_at`](super::Triangle::normal_at) and
+//! [`Triangle::position_at`](super::Triangle::position_at), so the cancelling-normal test
+//! picks the face normal for exactly the same samples, and the result is the same bits as
+//! [`PhongShading::interpolate`] followed by [`PreparedScene::shade`]
+//! (`tests/span_in_loop.rs`, on every loop). Nothing is written to memory between the two.
 //!
 //! # Many spans, one batch call
 //! [`shade_span`](Prepared::shade_span) prepares the scene for every call (a few hundred
@@ -25,12 +27,14 @@
 //! faster in either of two ways, both giving the same bits as `shade_span`:
 //! - [`shade_span_with`](Prepared::shade_span_with): the span on a
 //!   [`PreparedScene`] built once per material;
-//! - gathering: [`PhongShading::interpolate`] writes the spans of many triangles of one
-//!   material into one buffer of normals and positions, and one
-//!   [`PreparedScene::shade`] call per few thousand samples shades them all. A deferred
-//!   renderer gathers only each sample's triangle and weights and interpolates the whole
-//!   buffer in one pass with [`PhongTriangle::interpolate_many`](super::PhongTriangle::interpolate_many),
-//!   from a table of [`PhongTriangle`](super::PhongTriangle)s prepared once per mesh.
+//! - gathering: a deferred renderer gathers each sample's triangle and weights for many
+//!   triangles of one material and shades a few thousand at a time with
+//!   [`PreparedScene::shade_triangles`], from a table of
+//!   [`PhongTriangle`]s prepared once per mesh (the loop reads each sample's triangle
+//!   from the table and interpolates in registers); or writes their normals and positions
+//!   to buffers first ([`PhongShading::interpolate`],
+//!   [`PhongTriangle::interpolate_many`]: where it needs them itself, say for a
+//!   texture's coordinates) and shades those with [`PreparedScene::shade`].
 
 use super::phong_shading::PhongShading;
 use super::phong_triangle::PhongTriangle;
@@ -43,26 +47,27 @@ use crate::power::{Exact, PowerKernel, Precision};
 use crate::{Rgb, ShadeParts};
 use glam::Vec3;
 
-/// Samples a Phong-shaded span interpolates per batch call: 1024 on 64-bit targets, 256
+/// A gathering size for buffers of interpolated samples: 1024 on 64-bit targets, 256
 /// elsewhere.
 ///
-/// 1024 samples of normals and positions are 24 KiB of stack, in L1 with the output chunk,
-/// and each batch call's set-up and its loop's tail are spread over four times as many
-/// samples as with 256 (`cargo bench --bench span`, sun scene: the span from 2.0× to
-/// 1.65× the batch on pre-interpolated normals). On 32-bit targets (microcontrollers, whose
-/// whole RAM may be a few tens of KiB) 256 samples keep the buffers at 6 KiB.
+/// Phong-shaded spans used to interpolate this many samples per batch call into stack
+/// buffers; they no longer use buffers (the batch loop interpolates in registers), and
+/// [`Prepared::shade_span`] shades any length in one call. The constant stays as a size for
+/// a renderer's own buffers of [`PhongShading::interpolate`] output: 1024 samples of
+/// normals and positions are 24 KiB, in L1 with their output; on 32-bit targets
+/// (microcontrollers, whose whole RAM may be a few tens of KiB) 256 keep them at 6 KiB.
 pub const SPAN_CHUNK: usize = if cfg!(target_pointer_width = "64") { 1024 } else { 256 };
 
 /// The samples of a span: their barycentric weights and, optionally, per-sample colours
 /// (a texture's) that multiply the material's reflectances, as in the batch path's
-/// [`Samples`].
+/// [`Samples`](crate::batch::Samples).
 ///
 /// - `bary`: the weights `(w₀, w₁, w₂)` of each sample as three slices (`x` holds the
 ///   `w₀`s), perspective-corrected by the caller and summing to 1, as for
 ///   [`at`](Prepared::at).
 /// - `diffuse`: per-sample albedo `A_d ≥ 0` multiplying `kd`; `specular`: `A_s ≥ 0`
 ///   multiplying `ks`. Sample `i` is then `ambient + A_d[i] ⊙ diffuse + A_s[i] ⊙ specular`
-///   with the parts of [`Lighting::shade_parts`] (the albedo does not touch
+///   with the parts of [`Lighting::shade_parts`](crate::Lighting::shade_parts) (the albedo does not touch
 ///   `ke + Ia ⊙ ka`); Gouraud interpolates the three parts of its vertices separately and
 ///   flat shading keeps those of its one evaluation, so the texture stays sharp whatever
 ///   the scheme.
