@@ -247,58 +247,109 @@ fn interpolated(c: &Corners, [w0, w1, w2]: [f32; 3], positions: bool) -> (Vec3, 
 
 /// `a·b` then `+ c`, two roundings (no FMA: the bits of the scalar interpolation).
 #[inline(always)]
-fn mul_add<I: Isa>(isa: I, a: I::F, b: f32, c: I::F) -> I::F {
-    isa.add(c, isa.mul(a, isa.splat(b)))
+fn mul_add<I: Isa>(isa: I, a: I::F, b: I::F, c: I::F) -> I::F {
+    isa.add(c, isa.mul(a, b))
+}
+
+/// One register's triangle constants, per lane (broadcast, or selected run by run).
+#[derive(Clone, Copy)]
+struct Lanes<F> {
+    n: [[F; 3]; 3],
+    face: [F; 3],
+    p0: [F; 3],
+    e: [[F; 3]; 2],
+}
+
+impl<F: Copy> Lanes<F> {
+    /// The constants of `c`, each through `f` (a broadcast).
+    #[inline(always)]
+    fn of(c: &Corners, f: impl Fn(f32) -> F) -> Lanes<F> {
+        let v = |x: [f32; 3]| [f(x[0]), f(x[1]), f(x[2])];
+        Lanes { n: [v(c.n[0]), v(c.n[1]), v(c.n[2])], face: v(c.face), p0: v(c.p[0]), e: [v(c.e[0]), v(c.e[1])] }
+    }
+}
+
+/// One register's `N`, and `P` if `positions`, from its lanes' constants (see the module
+/// docs for the formulas); also the mask of lanes whose fast-form `P` is finite.
+#[inline(always)]
+fn interpolate_reg<I: Isa>(isa: I, w: [I::F; 3], c: &Lanes<I::F>, positions: bool) -> ([I::F; 3], [I::F; 3], I::M) {
+    let inf = isa.splat(f32::INFINITY);
+    let [n0, n1, n2] = c.n;
+    // (n₀·w₀ + n₁·w₁) + n₂·w₂ per component, as `n0.x * w0 + n1.x * w1 + n2.x * w2`.
+    let m: [I::F; 3] =
+        core::array::from_fn(|k| mul_add(isa, w[2], n2[k], mul_add(isa, w[1], n1[k], isa.mul(w[0], n0[k]))));
+    let len2 = isa.add(isa.add(isa.mul(m[0], m[0]), isa.mul(m[1], m[1])), isa.mul(m[2], m[2]));
+    let scale = isa.add(isa.add(isa.abs(w[0]), isa.abs(w[1])), isa.abs(w[2]));
+    let limit = isa.mul(isa.mul(isa.splat(PhongTriangle::CANCELLED), scale), scale);
+    // Cancelled where ‖m‖² ≤ limit or ‖m‖² = ∞ (‖m‖² ≥ 0 or NaN); NaN keeps m.
+    let (cut, huge) = (isa.le(len2, limit), isa.ge(len2, inf));
+    let n: [I::F; 3] = core::array::from_fn(|k| isa.select(huge, c.face[k], isa.select(cut, c.face[k], m[k])));
+    if !positions {
+        return (n, [isa.splat(0.0); 3], isa.ge(inf, inf));
+    }
+    let [e1, e2] = c.e;
+    // (p₀ + e₁·w₁) + e₂·w₂, as `p0.x + e1.x * w1 + e2.x * w2`.
+    let q: [I::F; 3] = core::array::from_fn(|k| mul_add(isa, w[2], e2[k], mul_add(isa, w[1], e1[k], c.p0[k])));
+    let finite = isa.and(isa.and(isa.lt(isa.abs(q[0]), inf), isa.lt(isa.abs(q[1]), inf)), isa.lt(isa.abs(q[2]), inf));
+    (n, q, finite)
+}
+
+/// The lanes of the block at register `u` whose mask bits are clear: their positions by
+/// the weighted sum `(w₀·p₀ + w₁·p₁) + w₂·p₂` (the cold form, where an edge overflowed or
+/// an input is NaN), the triangle's corners broadcast.
+#[inline(always)]
+fn cold_positions<I: Isa>(isa: I, w: [I::F; 3], c: &Corners, finite: I::M, q: [I::F; 3]) -> [I::F; 3] {
+    let [p0, p1, p2] = c.p;
+    core::array::from_fn(|k| {
+        let s =
+            mul_add(isa, w[2], isa.splat(p2[k]), mul_add(isa, w[1], isa.splat(p1[k]), isa.mul(w[0], isa.splat(p0[k]))));
+        isa.select(finite, q[k], s)
+    })
+}
+
+/// The weights of register `u` of a block.
+#[inline(always)]
+fn weights<I: Isa>(isa: I, bary: Soa3<'_>, u: usize) -> [I::F; 3] {
+    let i = u * I::W;
+    [isa.load(from(bary.x, i)), isa.load(from(bary.y, i)), isa.load(from(bary.z, i))]
 }
 
 /// One iteration's `N` and `P` on one triangle, its constants broadcast (see the module
 /// docs for the formulas).
 #[inline(always)]
 fn broadcast<I: Isa, const U: usize>(isa: I, c: &Corners, bary: Soa3<'_>, positions: bool, r: &mut Regs<I, U>) {
-    let inf = isa.splat(f32::INFINITY);
     let all = if I::W == 32 { u32::MAX } else { (1 << I::W) - 1 };
-    let [n0, n1, n2] = c.n;
+    let lanes = Lanes::of(c, |x| isa.splat(x));
     for u in 0..U {
-        let i = u * I::W;
-        let w = [isa.load(from(bary.x, i)), isa.load(from(bary.y, i)), isa.load(from(bary.z, i))];
-        // (n₀·w₀ + n₁·w₁) + n₂·w₂ per component, as `n0.x * w0 + n1.x * w1 + n2.x * w2`.
-        let m: [I::F; 3] = core::array::from_fn(|k| {
-            mul_add(isa, w[2], n2[k], mul_add(isa, w[1], n1[k], isa.mul(w[0], isa.splat(n0[k]))))
-        });
-        let len2 = isa.add(isa.add(isa.mul(m[0], m[0]), isa.mul(m[1], m[1])), isa.mul(m[2], m[2]));
-        let scale = isa.add(isa.add(isa.abs(w[0]), isa.abs(w[1])), isa.abs(w[2]));
-        let limit = isa.mul(isa.mul(isa.splat(PhongTriangle::CANCELLED), scale), scale);
-        // Cancelled where ‖m‖² ≤ limit or ‖m‖² = ∞ (‖m‖² ≥ 0 or NaN); NaN keeps m.
-        let (cut, huge) = (isa.le(len2, limit), isa.ge(len2, inf));
-        for k in 0..3 {
-            let face = isa.splat(c.face[k]);
-            r.n[k][u] = isa.select(huge, face, isa.select(cut, face, m[k]));
+        let w = weights(isa, bary, u);
+        let (n, mut q, finite) = interpolate_reg(isa, w, &lanes, positions);
+        if positions && isa.bits(finite) != all {
+            q = cold_positions(isa, w, c, finite, q);
         }
-        if positions {
-            let [p0, p1, p2] = c.p;
-            let [e1, e2] = c.e;
-            // (p₀ + e₁·w₁) + e₂·w₂, as `p0.x + e1.x * w1 + e2.x * w2`.
-            let q: [I::F; 3] =
-                core::array::from_fn(|k| mul_add(isa, w[2], e2[k], mul_add(isa, w[1], e1[k], isa.splat(p0[k]))));
-            let finite =
-                isa.and(isa.and(isa.lt(isa.abs(q[0]), inf), isa.lt(isa.abs(q[1]), inf)), isa.lt(isa.abs(q[2]), inf));
-            for k in 0..3 {
-                r.p[k][u] = q[k];
-            }
-            if isa.bits(finite) != all {
-                // An edge overflowed (or NaN input): the weighted sum where the fast form is
-                // not finite, as `position_at`'s cold path.
-                for k in 0..3 {
-                    let s = mul_add(isa, w[2], p2[k], mul_add(isa, w[1], p1[k], isa.mul(w[0], isa.splat(p0[k]))));
-                    r.p[k][u] = isa.select(finite, q[k], s);
-                }
-            }
+        for k in 0..3 {
+            r.n[k][u] = n[k];
+            r.p[k][u] = q[k];
         }
     }
 }
 
-/// One iteration's `N` and `P` from a table: broadcast where the block is one triangle,
-/// else lane by lane in scalar code through a stack array.
+/// `0, 1, 2, …`: each lane's place in an iteration.
+const IOTA: [f32; MAX_STEP] = {
+    let mut a = [0.0; MAX_STEP];
+    let mut i = 0;
+    while i < MAX_STEP {
+        a[i] = i as f32;
+        i += 1;
+    }
+    a
+};
+
+/// One iteration's `N` and `P` from a table: broadcast where the block is one triangle;
+/// else, per register, each run of one triangle's constants selected into the lanes it
+/// covers (a block of `W·U ≤ 32` samples has a few runs: a visibility buffer's average
+/// run is a few pixels), then one interpolation for the register. Where a fast-form
+/// position is not finite (rare), that register's lanes are interpolated one by one in
+/// scalar code instead.
 #[inline(always)]
 fn lanes<I: Isa, const U: usize>(
     isa: I,
@@ -314,12 +365,71 @@ fn lanes<I: Isa, const U: usize>(
         broadcast(isa, &c, bary, positions, r);
         return;
     }
+    let all = if I::W == 32 { u32::MAX } else { (1 << I::W) - 1 };
+    let step = I::W * U;
+    // Bit j: a run starts at sample j (sample 0 always; `ids` has `step ≤ 32` samples).
+    let mut starts = 1_u32;
+    for (j, pair) in ids.windows(2).enumerate() {
+        starts |= u32::from(pair.first() != pair.last()) << ((j + 1) & 31);
+    }
+    let zero = isa.splat(0.0);
+    for u in 0..U {
+        let (lo, hi) = (u * I::W, (u + 1) * I::W);
+        let at = isa.load(from(&IOTA, lo));
+        let mut c = Lanes { n: [[zero; 3]; 3], face: [zero; 3], p0: [zero; 3], e: [[zero; 3]; 2] };
+        let mut bits = starts;
+        while bits != 0 {
+            let a = bits.trailing_zeros() as usize;
+            bits &= bits.wrapping_sub(1);
+            let b = if bits == 0 { step } else { bits.trailing_zeros() as usize };
+            if b <= lo || a >= hi {
+                continue;
+            }
+            let t = Corners::of(triangle(table, ids.get(a).copied()));
+            let m = isa.and(isa.ge(at, isa.splat(a as f32)), isa.lt(at, isa.splat(b as f32)));
+            let t = Lanes::of(&t, |x| isa.splat(x));
+            let pick = |x: [I::F; 3], y: [I::F; 3]| {
+                [isa.select(m, x[0], y[0]), isa.select(m, x[1], y[1]), isa.select(m, x[2], y[2])]
+            };
+            c.n = [pick(t.n[0], c.n[0]), pick(t.n[1], c.n[1]), pick(t.n[2], c.n[2])];
+            c.face = pick(t.face, c.face);
+            if positions {
+                c.p0 = pick(t.p0, c.p0);
+                c.e = [pick(t.e[0], c.e[0]), pick(t.e[1], c.e[1])];
+            }
+        }
+        let w = weights(isa, bary, u);
+        let (n, q, finite) = interpolate_reg(isa, w, &c, positions);
+        for k in 0..3 {
+            r.n[k][u] = n[k];
+            r.p[k][u] = q[k];
+        }
+        if positions && isa.bits(finite) != all {
+            scalar_lanes(isa, table, ids, bary, u, r);
+        }
+    }
+}
+
+/// Register `u` of a table block, lane by lane in scalar code through a stack array (the
+/// cold form of [`lanes`]).
+#[cold]
+#[inline(never)]
+fn scalar_lanes<I: Isa, const U: usize>(
+    isa: I,
+    table: &[PhongTriangle],
+    ids: &[u32],
+    bary: Soa3<'_>,
+    u: usize,
+    r: &mut Regs<I, U>,
+) {
     let mut n = [[0.0_f32; MAX_STEP]; 3];
     let mut p = [[0.0_f32; MAX_STEP]; 3];
-    let weights = bary.x.iter().zip(bary.y).zip(bary.z);
-    for (j, ((&id, ((&w0, &w1), &w2)), _)) in ids.iter().zip(weights).zip(0..MAX_STEP).enumerate() {
+    let lo = u * I::W;
+    let weights = from(bary.x, lo).iter().zip(from(bary.y, lo)).zip(from(bary.z, lo));
+    let ids = ids.get(lo..).unwrap_or_default();
+    for (j, ((&id, ((&w0, &w1), &w2)), _)) in ids.iter().zip(weights).zip(0..I::W).enumerate() {
         let c = Corners::of(triangle(table, Some(id)));
-        let (m, q) = interpolated(&c, [w0, w1, w2], positions);
+        let (m, q) = interpolated(&c, [w0, w1, w2], true);
         let (m, q): ([f32; 3], [f32; 3]) = (m.into(), q.into());
         for ((n, p), (m, q)) in n.iter_mut().zip(p.iter_mut()).zip(m.into_iter().zip(q)) {
             if let (Some(nk), Some(pk)) = (n.get_mut(j), p.get_mut(j)) {
@@ -327,14 +437,9 @@ fn lanes<I: Isa, const U: usize>(
             }
         }
     }
-    for u in 0..U {
-        let i = u * I::W;
-        for k in 0..3 {
-            r.n[k][u] = isa.load(from(&n[k], i));
-            if positions {
-                r.p[k][u] = isa.load(from(&p[k], i));
-            }
-        }
+    for k in 0..3 {
+        r.n[k][u] = isa.load(&n[k]);
+        r.p[k][u] = isa.load(&p[k]);
     }
 }
 
