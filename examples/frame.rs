@@ -5,10 +5,14 @@
 //! (a) per pixel `Lighting::shade` on the interpolated normal, then `Srgb8::from_linear`;
 //! (b) `Scheme::cheapest` per triangle where it can pay, one `PreparedScene` per material,
 //!     the Phong-shaded runs of many triangles gathered per material (triangle and weights
-//!     only), each 1024 samples interpolated in one pass from a `PhongTriangle` table
-//!     prepared once with the scene (`PhongTriangle::interpolate_many`), shaded in one batch
-//!     call, encoded with the batch encoder and copied to their pixels; flat and Gouraud runs
-//!     as spans — single-threaded, and with `rayon` when built with `--features rayon`.
+//!     only), each 1024 samples shaded in one `PreparedScene::shade_triangles` call from a
+//!     `PhongTriangle` table prepared once with the scene (the batch loop interpolates each
+//!     sample's normal and position in registers), encoded with the batch encoder and copied
+//!     to their pixels; flat and Gouraud runs as spans — single-threaded, and with `rayon`
+//!     when built with `--features rayon`;
+//! (b′) as (b), the normals and positions interpolated into buffers first
+//!     (`PhongTriangle::interpolate_many`, then `PreparedScene::shade`): the path before
+//!     `shade_triangles`, timed in the same rounds (the same bytes, checked).
 //!
 //! Both paths keep their frame buffers from frame to frame, as a renderer keeps its
 //! framebuffer, so neither pays for fresh pages each frame.

@@ -17,11 +17,14 @@
 //!   [`Scheme::cheapest`] where it can pay (from [`CHOOSE_FROM`] pixels; smaller triangles
 //!   are Phong-shaded) and [`Scheme::prepare`] (choose); one [`PreparedScene`] per
 //!   material; each Phong run's triangle and weights gathered into its material's buffer,
-//!   and per [`GATHER`] samples one pass of [`PhongTriangle::interpolate_many`] over the
-//!   scene's table (prepared once, with the scene), the floor's texels looked up, one batch
-//!   call (`Precision::Srgb8`; the texels as per-sample albedo), the batch sRGB encoder
-//!   [`srgb::encode_rgb8`] and a copy of each sample's bytes to its pixel; flat and Gouraud
-//!   runs as spans. The encoder runs inside the shade stage, per flush; its time is
+//!   and per [`GATHER`] samples: the floor's positions and texels, one
+//!   [`PreparedScene::shade_triangles`] call over the scene's table (prepared once, with
+//!   the scene: the batch loop reads each sample's triangle from it and interpolates the
+//!   normal and position in registers; `Precision::Srgb8`; the texels as per-sample
+//!   albedo), the batch sRGB encoder [`srgb::encode_rgb8`] and a copy of each sample's
+//!   bytes to its pixel; flat and Gouraud runs as spans. ([`CrateFrame::interpolate_first`]
+//!   runs the path before `shade_triangles`: one [`PhongTriangle::interpolate_many`] pass
+//!   into buffers, then [`PreparedScene::shade`]; the same bytes.) The encoder runs inside the shade stage, per flush; its time is
 //!   measured there and reported as the `encode` stage.
 //!
 //! Both paths keep their buffers from frame to frame ([`NaiveFrame`], [`CrateFrame`]), as a
@@ -522,15 +525,32 @@ impl Gather {
     fn flush(&mut self, scene: &Scene, k: usize, prepared: &PreparedScene<'_>, out: &mut Out<'_>) {
         let n = self.len;
         let textured = scene.textured[k];
-        if !textured && !out.interpolate_first {
-            // Untextured: the normals and positions formed inside the batch loop, from the
-            // table and the weights.
+        if !out.interpolate_first {
+            // The normals and positions formed inside the batch loop, from the table and the
+            // weights; a textured material's positions (for its texels) here, per sample.
+            if textured {
+                let [px, py, pz] = &mut self.positions;
+                let w = self.bary[1][..n].iter().zip(&self.bary[2][..n]);
+                for ((((x, y), z), &id), (&w1, &w2)) in
+                    px[..n].iter_mut().zip(&mut py[..n]).zip(&mut pz[..n]).zip(&self.ids[..n]).zip(w)
+                {
+                    // `Triangle::position_at`'s fast form.
+                    let [p0, p1, p2] = scene.table[id as usize].positions();
+                    (*x, *y, *z) = (p0 + (p1 - p0) * w1 + (p2 - p0) * w2).into();
+                }
+                self.texels(scene);
+            }
+            let mut span = Span::new(soa(&self.bary, n));
+            if textured {
+                let [ar, ag, ab] = &self.albedo;
+                span = span.with_diffuse(SoaRgb { r: &ar[..n], g: &ag[..n], b: &ab[..n] });
+            }
             let [r, g, b] = &mut out.rgb;
             prepared
                 .shade_triangles(
                     &scene.table,
                     &self.ids[..n],
-                    Span::new(soa(&self.bary, n)),
+                    span,
                     SoaRgbMut { r: &mut r[..n], g: &mut g[..n], b: &mut b[..n] },
                 )
                 .unwrap();
@@ -549,28 +569,37 @@ impl Gather {
             PhongTriangle::interpolate_many(&scene.table, &self.ids[..n], soa(&self.bary, n), normals, positions)
                 .unwrap();
         }
+        if textured {
+            self.texels(scene);
+        }
         let mut samples = Samples::new(soa(&self.normals, n));
         if prepared.needs_positions() {
             samples = samples.with_positions(soa(&self.positions, n));
         }
         if textured {
-            // The texel indices first (a loop the compiler vectorises), then the lookups.
-            let [px, py, pz] = &self.positions;
-            let texels = &mut self.texels[..n];
-            for (((i, &x), &y), &z) in texels.iter_mut().zip(&px[..n]).zip(&py[..n]).zip(&pz[..n]) {
-                *i = scene.texture.index(Vec3::new(x, y, z)) as u32;
-            }
-            let [ar, ag, ab] = &mut self.albedo;
-            let albedo = ar[..n].iter_mut().zip(&mut ag[..n]).zip(&mut ab[..n]);
-            for (((r, g), b), &i) in albedo.zip(&*texels) {
-                let [tr, tg, tb, _] = scene.texture.texels[i as usize];
-                (*r, *g, *b) = (tr, tg, tb);
-            }
+            let [ar, ag, ab] = &self.albedo;
             samples = samples.with_diffuse(SoaRgb { r: &ar[..n], g: &ag[..n], b: &ab[..n] });
         }
         let [r, g, b] = &mut out.rgb;
         prepared.shade(samples, SoaRgbMut { r: &mut r[..n], g: &mut g[..n], b: &mut b[..n] }).unwrap();
         self.finish(out);
+    }
+
+    /// The texels at the gathered positions, into `albedo`: the indices first (a loop the
+    /// compiler vectorises), then the lookups.
+    fn texels(&mut self, scene: &Scene) {
+        let n = self.len;
+        let [px, py, pz] = &self.positions;
+        let texels = &mut self.texels[..n];
+        for (((i, &x), &y), &z) in texels.iter_mut().zip(&px[..n]).zip(&py[..n]).zip(&pz[..n]) {
+            *i = scene.texture.index(Vec3::new(x, y, z)) as u32;
+        }
+        let [ar, ag, ab] = &mut self.albedo;
+        let albedo = ar[..n].iter_mut().zip(&mut ag[..n]).zip(&mut ab[..n]);
+        for (((r, g), b), &i) in albedo.zip(&*texels) {
+            let [tr, tg, tb, _] = scene.texture.texels[i as usize];
+            (*r, *g, *b) = (tr, tg, tb);
+        }
     }
 
     /// Encodes the shaded samples ([`srgb::encode_rgb8`]) and copies each one's bytes to its
