@@ -5,14 +5,10 @@
 //! (a) per pixel `Lighting::shade` on the interpolated normal, then `Srgb8::from_linear`;
 //! (b) `Scheme::cheapest` per triangle where it can pay, one `PreparedScene` per material,
 //!     the Phong-shaded runs of many triangles gathered per material (triangle and weights
-//!     only), each 1024 samples shaded in one `PreparedScene::shade_triangles` call from a
-//!     `PhongTriangle` table prepared once with the scene (the batch loop interpolates each
-//!     sample's normal and position in registers), encoded with the batch encoder and copied
-//!     to their pixels; flat and Gouraud runs as spans — single-threaded, and with `rayon`
-//!     when built with `--features rayon`;
-//! (b′) as (b), the normals and positions interpolated into buffers first
-//!     (`PhongTriangle::interpolate_many`, then `PreparedScene::shade`): the path before
-//!     `shade_triangles`, timed in the same rounds (the same bytes, checked).
+//!     only), each 1024 samples interpolated in one pass from a `PhongTriangle` table
+//!     prepared once with the scene (`PhongTriangle::interpolate_many`), shaded in one batch
+//!     call, encoded with the batch encoder and copied to their pixels; flat and Gouraud runs
+//!     as spans — single-threaded, and with `rayon` when built with `--features rayon`.
 //!
 //! Both paths keep their frame buffers from frame to frame, as a renderer keeps its
 //! framebuffer, so neither pays for fresh pages each frame.
@@ -107,9 +103,6 @@ fn main() -> Result<(), Box<dyn Error>> {
     // Each path keeps its frame buffers from round to round, as a renderer does.
     let mut naive = frame::NaiveFrame::default();
     let mut ours = frame::CrateFrame::new(&scene);
-    let mut first_rounds = Vec::new();
-    let mut first = frame::CrateFrame::new(&scene);
-    first.interpolate_first = true;
     #[cfg(feature = "rayon")]
     let mut par_rounds = Vec::new();
     #[cfg(feature = "rayon")]
@@ -127,9 +120,6 @@ fn main() -> Result<(), Box<dyn Error>> {
         let mut s = Stages { raster, ..Stages::default() };
         frame::crate_path(&scene, &vis, &mut s, frame::CHOOSE_FROM, &mut ours);
         crate_rounds.push(s);
-        let mut s = Stages { raster, ..Stages::default() };
-        frame::crate_path(&scene, &vis, &mut s, frame::CHOOSE_FROM, &mut first);
-        first_rounds.push(s);
         #[cfg(feature = "rayon")]
         {
             let mut s = Stages { raster, ..Stages::default() };
@@ -176,12 +166,6 @@ fn main() -> Result<(), Box<dyn Error>> {
         (na[0] + na[5]) / (cr[0] + cr[5]),
         na[3] / (cr[1] + cr[2] + cr[3])
     );
-    let fr = medians(&first_rounds);
-    row("(b′) as (b), every material through `interpolate_many` + `shade` (buffers)", fr);
-    println!("(b′)/(b) after raster: {:.2}", fr[5] / cr[5]);
-    if first.out != *ours {
-        return Err("path (b′)'s bytes differ from (b)'s".into());
-    }
     #[cfg(feature = "rayon")]
     {
         let pr = medians(&par_rounds);

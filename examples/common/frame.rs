@@ -17,14 +17,11 @@
 //!   [`Scheme::cheapest`] where it can pay (from [`CHOOSE_FROM`] pixels; smaller triangles
 //!   are Phong-shaded) and [`Scheme::prepare`] (choose); one [`PreparedScene`] per
 //!   material; each Phong run's triangle and weights gathered into its material's buffer,
-//!   and per [`GATHER`] samples: the floor's positions and texels, one
-//!   [`PreparedScene::shade_triangles`] call over the scene's table (prepared once, with
-//!   the scene: the batch loop reads each sample's triangle from it and interpolates the
-//!   normal and position in registers; `Precision::Srgb8`; the texels as per-sample
-//!   albedo), the batch sRGB encoder [`srgb::encode_rgb8`] and a copy of each sample's
-//!   bytes to its pixel; flat and Gouraud runs as spans. ([`CrateFrame::interpolate_first`]
-//!   runs the path before `shade_triangles`: one [`PhongTriangle::interpolate_many`] pass
-//!   into buffers, then [`PreparedScene::shade`]; the same bytes.) The encoder runs inside the shade stage, per flush; its time is
+//!   and per [`GATHER`] samples one pass of [`PhongTriangle::interpolate_many`] over the
+//!   scene's table (prepared once, with the scene), the floor's texels looked up, one batch
+//!   call (`Precision::Srgb8`; the texels as per-sample albedo), the batch sRGB encoder
+//!   [`srgb::encode_rgb8`] and a copy of each sample's bytes to its pixel; flat and Gouraud
+//!   runs as spans. The encoder runs inside the shade stage, per flush; its time is
 //!   measured there and reported as the `encode` stage.
 //!
 //! Both paths keep their buffers from frame to frame ([`NaiveFrame`], [`CrateFrame`]), as a
@@ -258,11 +255,6 @@ pub struct NaiveFrame {
     linear: Vec<Rgb>,
     /// The last frame's bytes, `[r, g, b, ...]`.
     pub out: Vec<u8>,
-    /// Interpolate every material's normals and positions into buffers first
-    /// ([`PhongTriangle::interpolate_many`], then [`PreparedScene::shade`]) instead of in
-    /// the batch loop ([`PreparedScene::shade_triangles`]): the path before it, kept for
-    /// comparison (the same bytes).
-    pub interpolate_first: bool,
 }
 
 /// Path (a): per pixel, exact Phong shading with `Lighting::shade`, then `Srgb8::from_linear`,
@@ -525,38 +517,6 @@ impl Gather {
     fn flush(&mut self, scene: &Scene, k: usize, prepared: &PreparedScene<'_>, out: &mut Out<'_>) {
         let n = self.len;
         let textured = scene.textured[k];
-        if !out.interpolate_first {
-            // The normals and positions formed inside the batch loop, from the table and the
-            // weights; a textured material's positions (for its texels) here, per sample.
-            if textured {
-                let [px, py, pz] = &mut self.positions;
-                let w = self.bary[1][..n].iter().zip(&self.bary[2][..n]);
-                for ((((x, y), z), &id), (&w1, &w2)) in
-                    px[..n].iter_mut().zip(&mut py[..n]).zip(&mut pz[..n]).zip(&self.ids[..n]).zip(w)
-                {
-                    // `Triangle::position_at`'s fast form.
-                    let [p0, p1, p2] = scene.table[id as usize].positions();
-                    (*x, *y, *z) = (p0 + (p1 - p0) * w1 + (p2 - p0) * w2).into();
-                }
-                self.texels(scene);
-            }
-            let mut span = Span::new(soa(&self.bary, n));
-            if textured {
-                let [ar, ag, ab] = &self.albedo;
-                span = span.with_diffuse(SoaRgb { r: &ar[..n], g: &ag[..n], b: &ab[..n] });
-            }
-            let [r, g, b] = &mut out.rgb;
-            prepared
-                .shade_triangles(
-                    &scene.table,
-                    &self.ids[..n],
-                    span,
-                    SoaRgbMut { r: &mut r[..n], g: &mut g[..n], b: &mut b[..n] },
-                )
-                .unwrap();
-            self.finish(out);
-            return;
-        }
         {
             let [nx, ny, nz] = &mut self.normals;
             let [px, py, pz] = &mut self.positions;
@@ -569,44 +529,27 @@ impl Gather {
             PhongTriangle::interpolate_many(&scene.table, &self.ids[..n], soa(&self.bary, n), normals, positions)
                 .unwrap();
         }
-        if textured {
-            self.texels(scene);
-        }
         let mut samples = Samples::new(soa(&self.normals, n));
         if prepared.needs_positions() {
             samples = samples.with_positions(soa(&self.positions, n));
         }
         if textured {
-            let [ar, ag, ab] = &self.albedo;
+            // The texel indices first (a loop the compiler vectorises), then the lookups.
+            let [px, py, pz] = &self.positions;
+            let texels = &mut self.texels[..n];
+            for (((i, &x), &y), &z) in texels.iter_mut().zip(&px[..n]).zip(&py[..n]).zip(&pz[..n]) {
+                *i = scene.texture.index(Vec3::new(x, y, z)) as u32;
+            }
+            let [ar, ag, ab] = &mut self.albedo;
+            let albedo = ar[..n].iter_mut().zip(&mut ag[..n]).zip(&mut ab[..n]);
+            for (((r, g), b), &i) in albedo.zip(&*texels) {
+                let [tr, tg, tb, _] = scene.texture.texels[i as usize];
+                (*r, *g, *b) = (tr, tg, tb);
+            }
             samples = samples.with_diffuse(SoaRgb { r: &ar[..n], g: &ag[..n], b: &ab[..n] });
         }
         let [r, g, b] = &mut out.rgb;
         prepared.shade(samples, SoaRgbMut { r: &mut r[..n], g: &mut g[..n], b: &mut b[..n] }).unwrap();
-        self.finish(out);
-    }
-
-    /// The texels at the gathered positions, into `albedo`: the indices first (a loop the
-    /// compiler vectorises), then the lookups.
-    fn texels(&mut self, scene: &Scene) {
-        let n = self.len;
-        let [px, py, pz] = &self.positions;
-        let texels = &mut self.texels[..n];
-        for (((i, &x), &y), &z) in texels.iter_mut().zip(&px[..n]).zip(&py[..n]).zip(&pz[..n]) {
-            *i = scene.texture.index(Vec3::new(x, y, z)) as u32;
-        }
-        let [ar, ag, ab] = &mut self.albedo;
-        let albedo = ar[..n].iter_mut().zip(&mut ag[..n]).zip(&mut ab[..n]);
-        for (((r, g), b), &i) in albedo.zip(&*texels) {
-            let [tr, tg, tb, _] = scene.texture.texels[i as usize];
-            (*r, *g, *b) = (tr, tg, tb);
-        }
-    }
-
-    /// Encodes the shaded samples ([`srgb::encode_rgb8`]) and copies each one's bytes to its
-    /// pixel; empties the buffer.
-    fn finish(&mut self, out: &mut Out<'_>) {
-        let n = self.len;
-        let [r, g, b] = &out.rgb;
         let t = Instant::now();
         srgb::encode_rgb8(&r[..n], &g[..n], &b[..n], &mut out.bytes[..n * 3]).unwrap();
         out.encode += t.elapsed();
@@ -631,9 +574,6 @@ struct Out<'a> {
     bytes: Vec<u8>,
     pixels: &'a mut [u8],
     encode: Duration,
-    /// Untextured materials too through `interpolate_many` + `shade` (the path before
-    /// `shade_triangles`, for comparison).
-    interpolate_first: bool,
 }
 
 /// One band's (one thread's) shading state, kept from frame to frame.
@@ -643,8 +583,6 @@ pub struct Band {
     bytes: Vec<u8>,
     /// Texels of a flat- or Gouraud-shaded run.
     albedo: [Vec<f32>; 3],
-    /// See [`CrateFrame::interpolate_first`].
-    interpolate_first: bool,
 }
 
 impl Band {
@@ -654,7 +592,6 @@ impl Band {
             rgb: [vec![0.0; GATHER], vec![0.0; GATHER], vec![0.0; GATHER]],
             bytes: vec![0; GATHER * 3],
             albedo: Default::default(),
-            interpolate_first: false,
         }
     }
 }
@@ -682,7 +619,6 @@ fn shade_pixels(
         bytes: std::mem::take(&mut band.bytes),
         pixels,
         encode: Duration::ZERO,
-        interpolate_first: band.interpolate_first,
     };
     for run in runs {
         let (t, s, n) = (run.triangle, run.start as usize, run.len as usize);
@@ -780,11 +716,6 @@ pub struct CrateFrame<'a> {
     bands: Vec<Band>,
     /// The last frame's bytes, `[r, g, b, ...]`.
     pub out: Vec<u8>,
-    /// Interpolate every material's normals and positions into buffers first
-    /// ([`PhongTriangle::interpolate_many`], then [`PreparedScene::shade`]) instead of in
-    /// the batch loop ([`PreparedScene::shade_triangles`]): the path before it, kept for
-    /// comparison (the same bytes).
-    pub interpolate_first: bool,
 }
 
 impl CrateFrame<'_> {
@@ -792,14 +723,7 @@ impl CrateFrame<'_> {
     /// triangles (which borrow the scene's lights) to the scene.
     pub fn new(_scene: &Scene) -> CrateFrame<'_> {
         let choice = Choice { slot: Vec::new(), prepared: Vec::new(), schemes: [0; 3], asked: 0, asking: Vec::new() };
-        CrateFrame {
-            runs: Vec::new(),
-            count: Vec::new(),
-            choice,
-            bands: Vec::new(),
-            out: Vec::new(),
-            interpolate_first: false,
-        }
+        CrateFrame { runs: Vec::new(), count: Vec::new(), choice, bands: Vec::new(), out: Vec::new() }
     }
 
     /// How many visible triangles the last frame shaded with each scheme (flat, Gouraud,
@@ -835,7 +759,6 @@ pub fn crate_path<'a>(
     if frame.bands.is_empty() {
         frame.bands.push(Band::new(scene.materials.len()));
     }
-    frame.bands[0].interpolate_first = frame.interpolate_first;
     let encode = shade_pixels(scene, vis, &frame.choice, &scenes, &frame.runs, 0, &mut frame.out, &mut frame.bands[0]);
     let t3 = Instant::now();
     *stages = Stages { raster: stages.raster, group: t1 - t0, choose: t2 - t1, shade: t3 - t2 - encode, encode };
@@ -871,9 +794,6 @@ pub fn crate_path_par<'a>(
     let scenes = prepare_scenes(scene, &lighting);
     frame.out.resize(pixels * 3, 0);
     frame.bands.resize_with(BANDS, || Band::new(scene.materials.len()));
-    for b in &mut frame.bands {
-        b.interpolate_first = frame.interpolate_first;
-    }
     let (choice, runs) = (&frame.choice, &frame.runs);
     let encode: Duration = frame
         .out

@@ -8,7 +8,7 @@
 //! fat LTO (see Cargo.toml), so the proof covers phong's code *and* everything it calls:
 //! glam, the std or libm maths, slice iteration over the lights, the CPU dispatch of the
 //! sRGB batch encoders, `PhongShading::interpolate`, `PhongTriangle::interpolate_many`, the
-//! batch shading and the span entry points, `PreparedScene::shade_triangles`. A wrapper not
+//! batch shading and the span entry points. A wrapper not
 //! yet proved would be guarded only with `--features pending` (none today; see
 //! `find-panics.py`).
 //!
@@ -223,8 +223,8 @@ fn brdf_sample(b: &phong::brdf::Brdf, n: Vec3, v: Vec3, u: [f32; 2]) -> Option<p
 // --- The batch entry points (SoA slices of any lengths, any bits) ----------------------
 //
 // The sRGB batch encoders, `PhongShading::interpolate`, `PhongTriangle::interpolate_many`,
-// the batch shading entry points (every loop: AVX-512, AVX2, portable; the prepared scene;
-// normals given or interpolated in the loop from a triangle or a table) and the span entry
+// the batch shading entry points (every loop: AVX-512, AVX2, portable; the prepared scene)
+// and the span entry
 // points are proved: their slices are cut with `get` to the lengths the loops check, so no
 // bounds check can panic. (A wrapper not yet proved is guarded only with `--features
 // pending`, a build `.ci/no-panic-check` expects to fail naming exactly it and the control.)
@@ -289,29 +289,6 @@ fn span_shade(p: &Prepared<'_>, k: &PolyFast, span: Span<'_>, out: SoaRgbMut<'_>
 #[cfg_attr(feature = "find-panics", inline(never))]
 fn span_shade_at(p: &Prepared<'_>, q: Precision, span: Span<'_>, out: SoaRgbMut<'_>) -> Result<(), BatchError> {
     p.shade_span_at(q, span, out)
-}
-
-#[cfg_attr(not(feature = "find-panics"), no_panic)]
-#[cfg_attr(feature = "find-panics", inline(never))]
-fn span_shade_with(
-    p: &Prepared<'_>,
-    scene: &PreparedScene<'_>,
-    span: Span<'_>,
-    out: SoaRgbMut<'_>,
-) -> Result<(), BatchError> {
-    p.shade_span_with(scene, span, out)
-}
-
-#[cfg_attr(not(feature = "find-panics"), no_panic)]
-#[cfg_attr(feature = "find-panics", inline(never))]
-fn shade_triangles(
-    p: &PreparedScene<'_>,
-    table: &[PhongTriangle],
-    ids: &[u32],
-    span: Span<'_>,
-    out: SoaRgbMut<'_>,
-) -> Result<(), BatchError> {
-    p.shade_triangles(table, ids, span, out)
 }
 
 #[cfg_attr(not(feature = "find-panics"), no_panic)]
@@ -443,8 +420,6 @@ fn main() {
     }
     let ps = black_box(PreparedScene::at(&scene, &m, black_box(Precision::Srgb8)));
     acc += f32::from(u8::from(prepared_scene_shade(&ps, full, SoaRgbMut { r: &mut r, g: &mut g, b: &mut bl }).is_ok()));
-    let prep = black_box(Scheme::Phong).prepare(&scene, &m, &t);
-    acc += f32::from(u8::from(span_shade_with(&prep, &ps, span, SoaRgbMut { r: &mut r, g: &mut g, b: &mut bl }).is_ok()));
     let pt = PhongShading::new(&scene, &m, &t);
     let (mut qx, mut qy, mut qz) = (col(0.0), col(0.0), col(0.0));
     let (mut mx, mut my, mut mz) = (col(0.0), col(0.0), col(0.0));
@@ -459,9 +434,6 @@ fn main() {
     let n = Soa3Mut { x: &mut mx, y: &mut my, z: &mut mz };
     acc += f32::from(u8::from(interpolate_many(&table, &ids, bary, n, q).is_ok()));
     acc += my[black_box(1)] + qx[black_box(1)];
-    acc += f32::from(u8::from(
-        shade_triangles(&ps, &table, &ids, span, SoaRgbMut { r: &mut r, g: &mut g, b: &mut bl }).is_ok(),
-    ));
     let mut px8 = black_box(vec![0u8; 4 * len]);
     acc += f32::from(u8::from(srgb_encode_rgb8(&r, &g, &bl, &mut px8[..3 * len]).is_ok()));
     acc += f32::from(u8::from(srgb_encode_rgba8(&r, &g, &bl, black_box(255), &mut px8).is_ok()));

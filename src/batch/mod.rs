@@ -57,7 +57,6 @@
 
 // Top-down: the entry points here, then the prepared scene, the choice of loop, the loop
 // and its per-sample path, then the instruction sets the loop is written over.
-mod input;
 mod isa;
 #[cfg(feature = "rayon")]
 mod par;
@@ -72,7 +71,6 @@ mod x86;
 use crate::power::{Kernel, PowerKernel, Precision};
 use crate::{Lighting, Material};
 
-pub(crate) use input::{Corners, Geometry, Input};
 pub use prepared::PreparedScene;
 pub(crate) use prepared::SceneRef;
 
@@ -345,7 +343,6 @@ impl<'a> Samples<'a> {
 
     /// The samples `range` of every slice (lengths already checked equal); empty slices
     /// if it is out of range (never: no panic path, for the no-panic proof).
-    #[cfg(feature = "rayon")]
     fn slice(&self, range: core::ops::Range<usize>) -> Samples<'a> {
         let empty = Soa3 { x: &[], y: &[], z: &[] };
         self.try_slice(range).unwrap_or(Samples { normals: empty, positions: None, diffuse: None, specular: None })
@@ -354,7 +351,6 @@ impl<'a> Samples<'a> {
     /// [`slice`](Samples::slice), `None` if `range` is out of range of any slice: every
     /// slice of `Some` has the length `range.len()`, which the optimiser then knows (the
     /// vector loop's bounds checks go away). Inlined: the loop calls it per iteration.
-    #[cfg(feature = "rayon")]
     #[inline(always)]
     fn try_slice(&self, range: core::ops::Range<usize>) -> Option<Samples<'a>> {
         let cut = |x: &'a [f32]| x.get(range.clone());
@@ -536,7 +532,7 @@ pub fn shade_on<K: PowerKernel>(
     }
     // Positions no light and no viewer reads are not loaded (the reference ignores them too).
     let samples = if scene.needs_positions() { samples } else { Samples { positions: None, ..samples } };
-    Ok(simd::run(which, &scene, kernel, samples.into(), out))
+    Ok(simd::run(which, &scene, kernel, samples, out))
 }
 
 /// [`shade`] with the kernel chosen by the output precision: the cheapest kernel meeting

@@ -8,7 +8,6 @@
 //! a 24-pixel span. [`PreparedScene::shade`] gives the same bits as `shade` on the same
 //! inputs (it runs the same loop on the same prepared scene).
 
-use super::input::Input;
 use super::scene::Scene;
 use super::{BatchError, Loop, Samples, SoaRgbMut, check_lengths, simd};
 use crate::power::{Kernel, PowerKernel, Precision};
@@ -131,12 +130,6 @@ impl<'a, K: PowerKernel> PreparedScene<'a, K> {
         shade_scene(which, &self.scene, &self.kernel, samples, out)
     }
 
-    /// The loop on a crate-internal [`Input`] (interpolated normals and positions) on a
-    /// chosen [`Loop`], lengths checked by the caller; `false` if `which` was not available.
-    pub(crate) fn shade_source(&self, which: Loop, source: Input<'_>, out: SoaRgbMut<'_>) -> bool {
-        shade_source(which, &self.scene, &self.kernel, source, out)
-    }
-
     /// Whether [`shade`](PreparedScene::shade) needs positions: a point (or spot) light,
     /// or a [`Viewer::Local`](crate::Viewer) eye.
     ///
@@ -217,23 +210,11 @@ fn shade_scene<K: PowerKernel>(
     if needs && samples.positions.is_none() {
         return Err(BatchError::PositionsRequired);
     }
-    Ok(shade_source(which, scene, kernel, samples.into(), out))
-}
-
-/// The loop on a crate-internal [`Input`] whose lengths the caller checked (and which
-/// has positions wherever the scene needs them).
-fn shade_source<K: PowerKernel>(
-    which: Loop,
-    scene: &Scene<'_>,
-    kernel: &K,
-    source: Input<'_>,
-    out: SoaRgbMut<'_>,
-) -> bool {
     // Positions no light and no viewer reads are not loaded (the reference ignores them too).
-    let source = if scene.needs_positions() { source } else { source.without_positions() };
+    let samples = if needs { samples } else { Samples { positions: None, ..samples } };
     // A direct call, not through a function pointer: a run-time `Kernel` reaches its
     // concrete kernel's loop in `simd::run`, and the no-panic proof sees through it.
-    simd::run(which, scene, kernel, source, out)
+    Ok(simd::run(which, scene, kernel, samples, out))
 }
 
 /// A [`PreparedScene`] borrowing its kernel, for the spans' chunk loop: one preparation
@@ -256,9 +237,9 @@ impl<'a, 'k, K: PowerKernel> SceneRef<'a, 'k, K> {
         Ok(SceneRef { scene: Scene::new(lighting, material), kernel })
     }
 
-    /// As [`PreparedScene::shade_source`].
-    pub(crate) fn shade_source(&self, which: Loop, source: Input<'_>, out: SoaRgbMut<'_>) -> bool {
-        shade_source(which, &self.scene, self.kernel, source, out)
+    /// As [`PreparedScene::shade`].
+    pub(crate) fn shade(&self, samples: Samples<'_>, out: SoaRgbMut<'_>) -> Result<(), BatchError> {
+        shade_scene(Loop::Auto, &self.scene, self.kernel, samples, out).map(|_| ())
     }
 }
 

@@ -4,9 +4,8 @@
 
 use glam::Vec3;
 
-use super::SoaRgbMut;
-use super::input::Input;
 use super::scene::Scene;
+use super::{Samples, SoaRgbMut};
 use crate::Rgb;
 use crate::power::PowerKernel;
 
@@ -26,9 +25,10 @@ pub(super) fn unit(n: Vec3) -> Vec3 {
 /// without albedo.
 #[cold]
 #[inline(never)]
-pub(super) fn sample<K: PowerKernel>(scene: &Scene<'_>, kernel: &K, samples: &Input<'_>, i: usize) -> Rgb {
-    let (n, p) = samples.at(i);
-    let normal = unit(n);
+pub(super) fn sample<K: PowerKernel>(scene: &Scene<'_>, kernel: &K, samples: &Samples<'_>, i: usize) -> Rgb {
+    let n = samples.normals;
+    let normal = unit(Vec3::new(get(n.x, i), get(n.y, i), get(n.z, i)));
+    let p = samples.positions.map_or(Vec3::ZERO, |p| Vec3::new(get(p.x, i), get(p.y, i), get(p.z, i)));
     let parts = scene.lighting.shade_parts_with(kernel, &scene.material, p, normal);
     if samples.diffuse.is_none() && samples.specular.is_none() {
         return parts.total();
@@ -44,7 +44,7 @@ pub(super) fn sample<K: PowerKernel>(scene: &Scene<'_>, kernel: &K, samples: &In
 pub(super) fn redo<K: PowerKernel>(
     scene: &Scene<'_>,
     kernel: &K,
-    samples: &Input<'_>,
+    samples: &Samples<'_>,
     out: &mut SoaRgbMut<'_>,
     at: usize,
     len: usize,
@@ -84,7 +84,7 @@ fn put(out: &mut SoaRgbMut<'_>, i: usize, c: Rgb) {
 /// for (see [`Scene::ordinary`]).
 #[cold]
 #[inline(never)]
-pub(super) fn all<K: PowerKernel>(scene: &Scene<'_>, kernel: &K, samples: &Input<'_>, out: &mut SoaRgbMut<'_>) {
+pub(super) fn all<K: PowerKernel>(scene: &Scene<'_>, kernel: &K, samples: &Samples<'_>, out: &mut SoaRgbMut<'_>) {
     for i in 0..out.r.len() {
         put(out, i, sample(scene, kernel, samples, i));
     }

@@ -59,14 +59,16 @@
 
 use glam::Vec3;
 
-use super::input::{Input, MAX_STEP, Padded, Regs};
 use super::isa::{Body, Isa};
 use super::rare;
 use super::scene::{BIG, PREPARED, Prepared, Scene, TINY, Weights, prepare};
-use super::{SoaRgb, SoaRgbMut};
+use super::{Samples, Soa3, SoaRgb, SoaRgbMut};
 use crate::Viewer;
 use crate::power::poly::{EXP2_FAST, EXP2_FINE, FRAC_1_SQRT_2_BITS, LOG2_FAST, LOG2_FINE, LOG2_ZERO, MAGIC};
 use crate::power::{PolyWide, PowerKernel, Shape};
+
+/// The largest number of samples per iteration (`W·U`), for the tail's buffers.
+const MAX_STEP: usize = 32;
 
 /// From this many samples (1.5 MB in and out) the outputs are aligned to cache lines first:
 /// measured on 64 M samples, 0.95–1.01× the `memcpy` floor aligned against 1.20–1.29×
@@ -171,7 +173,7 @@ pub(super) fn shade<I: Isa, const U: usize, K: PowerKernel>(
     isa: I,
     scene: &Scene<'_>,
     kernel: &K,
-    samples: Input<'_>,
+    samples: Samples<'_>,
     mut out: SoaRgbMut<'_>,
 ) {
     const { assert!(I::W * U <= MAX_STEP && (I::W * U).is_multiple_of(16), "whole 16-lane blocks per iteration") };
@@ -192,7 +194,7 @@ fn by_shape<I: Isa, const U: usize, K: PowerKernel, const A: bool>(
     isa: I,
     scene: &Scene<'_>,
     kernel: &K,
-    samples: Input<'_>,
+    samples: Samples<'_>,
     out: SoaRgbMut<'_>,
 ) {
     // The kernel's kind is a constant of its type: each kernel type compiles the loop for its
@@ -234,7 +236,7 @@ fn by_shape<I: Isa, const U: usize, K: PowerKernel, const A: bool>(
 
 /// A kernel whose `shape` contradicts its `SHAPE_KIND`: every sample by the scalar path.
 #[cold]
-fn mismatch<K: PowerKernel>(scene: &Scene<'_>, kernel: &K, samples: Input<'_>, mut out: SoaRgbMut<'_>) {
+fn mismatch<K: PowerKernel>(scene: &Scene<'_>, kernel: &K, samples: Samples<'_>, mut out: SoaRgbMut<'_>) {
     rare::all(scene, kernel, &samples, &mut out);
 }
 
@@ -418,6 +420,12 @@ fn pow<I: Isa, const U: usize, K: PowerKernel, const P: u8>(
         }
         None => [isa.splat(1.0); U], // n = 0
     }
+}
+
+/// The per-sample inputs of one iteration, in registers.
+struct Regs<I: Isa, const U: usize> {
+    n: [[I::F; U]; 3],
+    p: [[I::F; U]; 3],
 }
 
 /// Shades `U` registers of samples: the RGB registers, and per register a mask of the lanes
@@ -660,10 +668,16 @@ fn rgb(c: crate::Rgb) -> [f32; 3] {
 }
 
 /// The sub-slices `at..at + len` of the inputs and outputs.
-fn part<'a>(s: Input<'a>, out: &'a mut SoaRgbMut<'_>, at: usize, len: usize) -> (Input<'a>, SoaRgbMut<'a>) {
+fn part<'a>(s: Samples<'a>, out: &'a mut SoaRgbMut<'_>, at: usize, len: usize) -> (Samples<'a>, SoaRgbMut<'a>) {
     let r = at..at + len;
     let (o, g, b) = (within_mut(out.r, r.clone()), within_mut(out.g, r.clone()), within_mut(out.b, r.clone()));
     (s.slice(r), SoaRgbMut { r: o, g, b })
+}
+
+/// `x[r]`, in range wherever it is called (the callers' lengths are checked first); empty
+/// otherwise, never a panic (`no-panic/` proves the entry points).
+fn within(x: &[f32], r: core::ops::Range<usize>) -> &[f32] {
+    x.get(r).unwrap_or_default()
 }
 
 /// `&x[i..]`, in range wherever it is called; empty otherwise, never a panic.
@@ -692,7 +706,7 @@ fn run<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool>(
     scene: &Scene<'_>,
     kernel: &K,
     pw: (u32, f32),
-    samples: Input<'_>,
+    samples: Samples<'_>,
     out: SoaRgbMut<'_>,
 ) {
     let (eye, v) = match scene.viewer {
@@ -743,7 +757,7 @@ fn run<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool>(
     // loaded: three streams fewer through the loop.
     let mut samples = samples;
     if eye.is_none() && ctx.more.is_empty() && !ctx.lamps.iter().any(|l| l.point) {
-        samples = samples.without_positions();
+        samples.positions = None;
     }
     // The common scene (directional lights only, an infinite eye, one-sided, every light's
     // H known) gets its own copy of the loop, with the per-sample vectors, factors and
@@ -773,7 +787,7 @@ fn steps<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool, con
     ctx: &Ctx<'_>,
     scene: &Scene<'_>,
     kernel: &K,
-    samples: Input<'_>,
+    samples: Samples<'_>,
     mut out: SoaRgbMut<'_>,
 ) {
     let step = I::W * U;
@@ -799,7 +813,7 @@ fn padded<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool, co
     ctx: &Ctx<'_>,
     scene: &Scene<'_>,
     kernel: &K,
-    samples: Input<'_>,
+    samples: Samples<'_>,
     out: &mut SoaRgbMut<'_>,
     at: usize,
     len: usize,
@@ -811,8 +825,23 @@ fn padded<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool, co
     let r = at..at + len;
     // Copies by zipping (in range, `len < W·U ≤ MAX_STEP`; never a panic: no-panic/).
     let copy = |to: &mut [f32], from: &[f32]| to.iter_mut().zip(from).for_each(|(t, &f)| *t = f);
-    let pad = Padded::new(&samples, r.clone());
-    let padded = pad.source(&samples, step);
+    let fill = |s: Soa3<'_>, pad: [f32; 3]| {
+        let mut a = [[pad[0]; MAX_STEP], [pad[1]; MAX_STEP], [pad[2]; MAX_STEP]];
+        copy(&mut a[0], within(s.x, r.clone()));
+        copy(&mut a[1], within(s.y, r.clone()));
+        copy(&mut a[2], within(s.z, r.clone()));
+        a
+    };
+    let n = fill(samples.normals, [0.0, 0.0, 1.0]);
+    let p = samples.positions.map(|p| fill(p, [0.0; 3]));
+    let ad = samples.diffuse.map(|c| fill(as_soa3(c), [1.0; 3]));
+    let asp = samples.specular.map(|c| fill(as_soa3(c), [1.0; 3]));
+    let padded = Samples {
+        normals: soa(&n, step),
+        positions: p.as_ref().map(|a| soa(a, step)),
+        diffuse: ad.as_ref().map(|a| col(a, step)),
+        specular: asp.as_ref().map(|a| col(a, step)),
+    };
     let [mut rr, mut g, mut b] = [[0.0_f32; MAX_STEP]; 3];
     let o = SoaRgbMut { r: &mut rr[..step], g: &mut g[..step], b: &mut b[..step] };
     let fine =
@@ -826,6 +855,18 @@ fn padded<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: bool, co
     }
 }
 
+fn as_soa3(c: SoaRgb<'_>) -> Soa3<'_> {
+    Soa3 { x: c.r, y: c.g, z: c.b }
+}
+
+fn soa(a: &[[f32; MAX_STEP]; 3], len: usize) -> Soa3<'_> {
+    Soa3 { x: within(&a[0], 0..len), y: within(&a[1], 0..len), z: within(&a[2], 0..len) }
+}
+
+fn col(a: &[[f32; MAX_STEP]; 3], len: usize) -> SoaRgb<'_> {
+    SoaRgb { r: within(&a[0], 0..len), g: within(&a[1], 0..len), b: within(&a[2], 0..len) }
+}
+
 /// One call of [`whole_steps`], run by the token's `vectorize` with the features enabled
 /// (everything it calls is `#[inline(always)]`; each `(I, U, K, P, A, S)` gets one copy of the
 /// loop).
@@ -834,7 +875,7 @@ struct Steps<'a, 'c, 's, 'o, I, const U: usize, K, const P: u8, const A: bool, c
     ctx: &'a Ctx<'c>,
     scene: &'a Scene<'c>,
     kernel: &'a K,
-    samples: Input<'s>,
+    samples: Samples<'s>,
     out: SoaRgbMut<'o>,
     /// A single padded iteration (the tail), whose mask goes back to the caller.
     tail: bool,
@@ -861,10 +902,11 @@ fn whole_steps<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: boo
     ctx: &Ctx<'_>,
     scene: &Scene<'_>,
     kernel: &K,
-    samples: Input<'_>,
+    samples: Samples<'_>,
     out: SoaRgbMut<'_>,
     tail: bool,
 ) -> Option<[u32; MAX_STEP]> {
+    let zero = isa.splat(0.0);
     let step = I::W * U;
     let all = if I::W == 32 { u32::MAX } else { (1 << I::W) - 1 };
     // All slices cut to one length, so the compiler can drop the bounds checks.
@@ -881,7 +923,18 @@ fn whole_steps<I: Isa, const U: usize, K: PowerKernel, const P: u8, const A: boo
         // then in bounds by construction (no check left); the one check per slice here is a
         // branch, never taken (out of range cannot happen: the lengths are checked first).
         let Some(blk) = samples.try_slice(at..at + step) else { break };
-        let r = blk.regs::<I, U>(isa);
+        let mut r = Regs::<I, U> { n: [[zero; U]; 3], p: [[zero; U]; 3] };
+        for u in 0..U {
+            let i = u * I::W;
+            r.n[0][u] = isa.load(from(blk.normals.x, i));
+            r.n[1][u] = isa.load(from(blk.normals.y, i));
+            r.n[2][u] = isa.load(from(blk.normals.z, i));
+            if let Some(p) = blk.positions {
+                r.p[0][u] = isa.load(from(p.x, i));
+                r.p[1][u] = isa.load(from(p.y, i));
+                r.p[2][u] = isa.load(from(p.z, i));
+            }
+        }
         let (o, fine) = block::<I, U, K, P, A, S>(isa, ctx, scene, kernel, &r, ([blk.diffuse, blk.specular], 0));
         {
             let (Some(or), Some(og), Some(ob)) =

@@ -10,11 +10,10 @@
 
 use crate::power::PowerKernel;
 
-use super::input::Input;
 use super::isa::Portable;
 use super::registers;
 use super::scene::Scene;
-use super::{Loop, SoaRgbMut};
+use super::{Loop, Samples, SoaRgbMut};
 
 /// The portable loop, for CPUs without the hand-written loop's instruction sets: compiled
 /// per target by `multiversion` where that helps (NEON on aarch64, chosen at run time with
@@ -22,7 +21,7 @@ use super::{Loop, SoaRgbMut};
 /// is compiled once, for the build's own features (one copy per kernel keeps build times
 /// down: the loop is large and inlined whole).
 #[cfg_attr(feature = "simd", multiversion::multiversion(targets("aarch64+neon")))]
-fn dispatch<K: PowerKernel>(scene: &Scene<'_>, kernel: &K, samples: Input<'_>, out: SoaRgbMut<'_>) {
+fn dispatch<K: PowerKernel>(scene: &Scene<'_>, kernel: &K, samples: Samples<'_>, out: SoaRgbMut<'_>) {
     #[cfg(feature = "simd")]
     let fma = multiversion::target::target_cfg_f!(target_feature = "fma");
     #[cfg(not(feature = "simd"))]
@@ -46,13 +45,13 @@ pub(super) fn run<K: PowerKernel>(
     which: Loop,
     scene: &Scene<'_>,
     kernel: &K,
-    samples: Input<'_>,
+    samples: Samples<'_>,
     out: SoaRgbMut<'_>,
 ) -> bool {
     struct Run<'a, 's, 'o> {
         which: Loop,
         scene: &'a Scene<'s>,
-        samples: Input<'s>,
+        samples: Samples<'s>,
         out: SoaRgbMut<'o>,
     }
     impl crate::power::KernelVisitor for Run<'_, '_, '_> {
@@ -69,7 +68,7 @@ fn run_concrete<K: PowerKernel>(
     which: Loop,
     scene: &Scene<'_>,
     kernel: &K,
-    samples: Input<'_>,
+    samples: Samples<'_>,
     out: SoaRgbMut<'_>,
 ) -> bool {
     #[cfg(all(target_arch = "x86_64", feature = "simd"))]

@@ -24,9 +24,9 @@
 //!
 //! **Spans.** [`Prepared::shade_span`] shades many samples of one prepared triangle in one
 //! call (barycentric weights in, linear RGB out, structure of arrays): flat shading fills,
-//! Gouraud interpolates its vertex colours, Phong shading hands its triangle and the
-//! weights to the [batch](crate::batch) loop, which interpolates the normals and positions
-//! in registers. That is how a rasteriser should call the schemes: per span, not per pixel.
+//! Gouraud interpolates its vertex colours, Phong shading interpolates normals and
+//! positions in chunks of [`SPAN_CHUNK`] and shades them through the [batch](crate::batch)
+//! path. That is how a rasteriser should call the schemes: per span, not per pixel.
 //!
 //! **Barycentric weights.** `bary = (w₀, w₁, w₂)` are the weights of the three vertices,
 //! summing to 1. A rasteriser interpolating in screen space must *perspective-correct*

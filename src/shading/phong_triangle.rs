@@ -1,10 +1,9 @@
 //! A triangle's Phong-shading inputs prepared once per mesh, and the interpolation of many
 //! samples of many triangles in one pass (a deferred renderer's visibility buffer).
 
-use super::span::{Span, interpolate, interpolate_normals};
+use super::span::{interpolate, interpolate_normals};
 use super::triangle::Triangle;
-use crate::batch::{BatchError, Geometry, Input, Loop, PreparedScene, Soa3, Soa3Mut, SoaRgb, SoaRgbMut};
-use crate::power::PowerKernel;
+use crate::batch::{BatchError, Soa3, Soa3Mut};
 use glam::Vec3;
 
 /// Samples a run of one triangle is interpolated in at a time (one AVX-512 register, two
@@ -41,17 +40,8 @@ pub struct PhongTriangle {
 
 impl PhongTriangle {
     /// What an index past the table reads: NaN everywhere, so its samples shade NaN.
-    pub(crate) const MISSING: PhongTriangle =
+    const MISSING: PhongTriangle =
         PhongTriangle { normals: [Vec3::NAN; 3], face: Vec3::NAN, positions: [Vec3::NAN; 3] };
-
-    /// The cancelling-normal threshold of [`Triangle::normal_at`] (for the batch loop's
-    /// interpolation).
-    pub(crate) const CANCELLED: f32 = super::triangle::CANCELLED;
-
-    /// The prepared parts as they are (a [`PhongShading`](super::PhongShading)'s).
-    pub(crate) fn from_parts(normals: [Vec3; 3], face: Vec3, positions: [Vec3; 3]) -> PhongTriangle {
-        PhongTriangle { normals, face, positions }
-    }
 
     /// Prepares a triangle: the vertex normals made unit (a zero one replaced by the face
     /// normal) and the face normal ([`Triangle::face_normal`]), exactly as
@@ -178,96 +168,6 @@ impl PhongTriangle {
         let Soa3Mut { x, y, z } = normals;
         interpolate_runs(table, ids, [bary.x, bary.y, bary.z], [x, y, z], positions.map(|q| [q.x, q.y, q.z]));
         Ok(())
-    }
-}
-
-impl<K: PowerKernel> PreparedScene<'_, K> {
-    /// Shades many samples of many Phong-shaded triangles in one call, each sample's normal
-    /// (and position) interpolated inside the batch loop from its triangle's row of `table`
-    /// and its weights: a deferred renderer's gathered samples of one material, without
-    /// the buffers of [`PhongTriangle::interpolate_many`] + [`shade`](PreparedScene::shade).
-    ///
-    /// - Sample `i` lies on `table[ids[i]]` at the weights `(span.bary.x[i], span.bary.y[i],
-    ///   span.bary.z[i])` (perspective-corrected by the caller, summing to 1); `span`'s
-    ///   optional per-sample colours multiply `kd` and `ks` as in [`Samples`](crate::batch::Samples).
-    /// - Per sample: `N = w₀·n₀ + w₁·n₁ + w₂·n₂`, or the face normal where it cancels
-    ///   (`‖N‖² ≤ 10⁻⁸·(|w₀| + |w₁| + |w₂|)²`), and, if the scene reads positions (a point
-    ///   light or a local eye), `P = p₀ + w₁·(p₁ − p₀) + w₂·(p₂ − p₀)`; then the batch's
-    ///   `shade_with(kernel, material, P, N/‖N‖)`.
-    /// - Result: the same bits as [`PhongTriangle::interpolate_many`] followed by
-    ///   [`shade`](PreparedScene::shade) on the same samples, and as
-    ///   [`Prepared::shade_span_with`](super::Prepared::shade_span_with) on a span of one
-    ///   triangle; within the batch path's stated bound of exact Phong shading
-    ///   ([`batch`](crate::batch)).
-    /// - An index not below `table.len()` gives NaN for that sample, never a panic.
-    /// - Error (nothing written): [`BatchError::LengthMismatch`] naming the first slice
-    ///   whose length differs from `ids`'s (`bary.x`, `bary.y`, `bary.z`, `diffuse.r` … `out.b`).
-    ///
-    /// ```
-    /// use phong::batch::{PreparedScene, Soa3, SoaRgbMut};
-    /// use phong::power::Exact;
-    /// use phong::shading::{PhongTriangle, Span, Triangle};
-    /// use phong::{Light, Lighting, Material, Rgb, Viewer};
-    /// use glam::Vec3;
-    /// let l = [Light::directional(Vec3::Z, Rgb::WHITE)];
-    /// let s = Lighting::new(Rgb::BLACK, &l, Viewer::OPENGL_DEFAULT);
-    /// let m = Material::builder().ambient(Rgb::BLACK).diffuse(Rgb::WHITE).specular(Rgb::BLACK).shininess(1.0).build()?;
-    /// let scene = PreparedScene::new(&s, &m, Exact::new(1.0))?;
-    /// let corners = [Vec3::ZERO, Vec3::X, Vec3::Y];
-    /// let table = [
-    ///     PhongTriangle::new(&Triangle::new(corners, [Vec3::Z, Vec3::X, Vec3::Z])),
-    ///     PhongTriangle::new(&Triangle::new(corners, [Vec3::new(0.6, 0.0, 0.8); 3])),
-    /// ];
-    /// // Sample 0: halfway from +z to +x on triangle 0, N·L = 1/√2; sample 1: N·L = 0.8.
-    /// let (w0, w1, w2) = ([0.5, 0.2], [0.5, 0.3], [0.0, 0.5]);
-    /// let (mut r, mut g, mut b) = ([0.0; 2], [0.0; 2], [0.0; 2]);
-    /// scene.shade_triangles(&table, &[0, 1], Span::new(Soa3 { x: &w0, y: &w1, z: &w2 }),
-    ///     SoaRgbMut { r: &mut r, g: &mut g, b: &mut b })?;
-    /// assert!((r[0] - 0.707_106_8).abs() < 1e-6 && (r[1] - 0.8).abs() < 1e-6);
-    /// # Ok::<(), Box<dyn std::error::Error>>(())
-    /// ```
-    pub fn shade_triangles(
-        &self,
-        table: &[PhongTriangle],
-        ids: &[u32],
-        span: Span<'_>,
-        out: SoaRgbMut<'_>,
-    ) -> Result<(), BatchError> {
-        self.shade_triangles_on(Loop::Auto, table, ids, span, out).map(|_| ())
-    }
-
-    /// [`shade_triangles`](PreparedScene::shade_triangles) on a chosen [`Loop`]; `Ok(false)`
-    /// (after shading with [`Loop::Auto`]) if that loop is not available (not part of the
-    /// stable API).
-    #[doc(hidden)]
-    pub fn shade_triangles_on(
-        &self,
-        which: Loop,
-        table: &[PhongTriangle],
-        ids: &[u32],
-        span: Span<'_>,
-        out: SoaRgbMut<'_>,
-    ) -> Result<bool, BatchError> {
-        let rgb = |s: Option<SoaRgb<'_>>| s.map_or([None; 3], |c| [Some(c.r.len()), Some(c.g.len()), Some(c.b.len())]);
-        let [dr, dg, db] = rgb(span.diffuse);
-        let [sr, sg, sb] = rgb(span.specular);
-        let lengths = [
-            ("bary.x", Some(span.bary.x.len())),
-            ("bary.y", Some(span.bary.y.len())),
-            ("bary.z", Some(span.bary.z.len())),
-            ("diffuse.r", dr),
-            ("diffuse.g", dg),
-            ("diffuse.b", db),
-            ("specular.r", sr),
-            ("specular.g", sg),
-            ("specular.b", sb),
-            ("out.r", Some(out.r.len())),
-            ("out.g", Some(out.g.len())),
-            ("out.b", Some(out.b.len())),
-        ];
-        crate::batch::same_lengths(ids.len(), &lengths)?;
-        let geometry = Geometry::Table { table, ids, bary: span.bary, positions: true };
-        Ok(self.shade_source(which, Input { geometry, diffuse: span.diffuse, specular: span.specular }, out))
     }
 }
 

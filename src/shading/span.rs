@@ -11,15 +11,13 @@
 //! | [`Gouraud`](super::Gouraud) | `w₀·C₀ + w₁·C₁ + w₂·C₂`, the same operations as `at` |
 //! | [`PhongShading`](super::PhongShading) | `N = Σ wᵢ·nᵢ` (the face normal where it cancels), `P = Σ wᵢ·pᵢ`, then [`batch::shade`](crate::batch::shade) |
 //!
-//! Phong shading hands the weights and the triangle's constants (unit vertex normals, face
-//! normal, corners) to the batch loop, which forms `N` and, only where the scene reads
-//! positions (a point or spot light, or a [`Viewer::Local`](crate::Viewer::Local) eye), `P`
-//! in registers before the light loop: separate multiplies and adds in the order of
-//! [`Triangle::normal_at`](super::Triangle::normal_at) and
-//! [`Triangle::position_at`](super::Triangle::position_at), so the cancelling-normal test
-//! picks the face normal for exactly the same samples, and the result is the same bits as
-//! [`PhongShading::interpolate`] followed by [`PreparedScene::shade`]
-//! (`tests/span_in_loop.rs`, on every loop). Nothing is written to memory between the two.
+//! Phong shading interpolates [`SPAN_CHUNK`] samples at a time into stack buffers (one fused
+//! loop the compiler vectorises, compiled for AVX-512, AVX2 and the baseline and picked at
+//! run time like the batch loop; the same operations in the same order as
+//! [`Triangle::normal_at`](super::Triangle::normal_at), so the cancelling-normal test picks
+//! the face normal for exactly the same samples) and hands each chunk to the batch loop,
+//! which normalises `N`. Positions are interpolated only when the scene reads them (a point
+//! or spot light, or a [`Viewer::Local`] eye).
 //!
 //! # Many spans, one batch call
 //! [`shade_span`](Prepared::shade_span) prepares the scene for every call (a few hundred
@@ -27,47 +25,41 @@
 //! faster in either of two ways, both giving the same bits as `shade_span`:
 //! - [`shade_span_with`](Prepared::shade_span_with): the span on a
 //!   [`PreparedScene`] built once per material;
-//! - gathering: a deferred renderer gathers each sample's triangle and weights for many
-//!   triangles of one material and shades a few thousand at a time with
-//!   [`PreparedScene::shade_triangles`], from a table of
-//!   [`PhongTriangle`]s prepared once per mesh (the loop reads each sample's triangle
-//!   from the table and interpolates in registers); or writes their normals and positions
-//!   to buffers first ([`PhongShading::interpolate`],
-//!   [`PhongTriangle::interpolate_many`]: where it needs them itself, say for a
-//!   texture's coordinates) and shades those with [`PreparedScene::shade`].
+//! - gathering: [`PhongShading::interpolate`] writes the spans of many triangles of one
+//!   material into one buffer of normals and positions, and one
+//!   [`PreparedScene::shade`] call per few thousand samples shades them all. A deferred
+//!   renderer gathers only each sample's triangle and weights and interpolates the whole
+//!   buffer in one pass with [`PhongTriangle::interpolate_many`](super::PhongTriangle::interpolate_many),
+//!   from a table of [`PhongTriangle`](super::PhongTriangle)s prepared once per mesh.
 
 use super::phong_shading::PhongShading;
-use super::phong_triangle::PhongTriangle;
 use super::scheme::Prepared;
 use super::triangle::CANCELLED;
-use crate::batch::{
-    BatchError, Corners, Geometry, Input, Loop, PreparedScene, SceneRef, Soa3, Soa3Mut, SoaRgb, SoaRgbMut,
-};
+use crate::batch::{BatchError, PreparedScene, Samples, SceneRef, Soa3, Soa3Mut, SoaRgb, SoaRgbMut};
 use crate::power::{Exact, PowerKernel, Precision};
-use crate::{Rgb, ShadeParts};
+use crate::{Lighting, Rgb, ShadeParts, Source, Viewer};
 use glam::Vec3;
 
-/// A gathering size for buffers of interpolated samples: 1024 on 64-bit targets, 256
+/// Samples a Phong-shaded span interpolates per batch call: 1024 on 64-bit targets, 256
 /// elsewhere.
 ///
-/// Phong-shaded spans used to interpolate this many samples per batch call into stack
-/// buffers; they no longer use buffers (the batch loop interpolates in registers), and
-/// [`Prepared::shade_span`] shades any length in one call. The constant stays as a size for
-/// a renderer's own buffers of [`PhongShading::interpolate`] output: 1024 samples of
-/// normals and positions are 24 KiB, in L1 with their output; on 32-bit targets
-/// (microcontrollers, whose whole RAM may be a few tens of KiB) 256 keep them at 6 KiB.
+/// 1024 samples of normals and positions are 24 KiB of stack, in L1 with the output chunk,
+/// and each batch call's set-up and its loop's tail are spread over four times as many
+/// samples as with 256 (`cargo bench --bench span`, sun scene: the span from 2.0× to
+/// 1.65× the batch on pre-interpolated normals). On 32-bit targets (microcontrollers, whose
+/// whole RAM may be a few tens of KiB) 256 samples keep the buffers at 6 KiB.
 pub const SPAN_CHUNK: usize = if cfg!(target_pointer_width = "64") { 1024 } else { 256 };
 
 /// The samples of a span: their barycentric weights and, optionally, per-sample colours
 /// (a texture's) that multiply the material's reflectances, as in the batch path's
-/// [`Samples`](crate::batch::Samples).
+/// [`Samples`].
 ///
 /// - `bary`: the weights `(w₀, w₁, w₂)` of each sample as three slices (`x` holds the
 ///   `w₀`s), perspective-corrected by the caller and summing to 1, as for
 ///   [`at`](Prepared::at).
 /// - `diffuse`: per-sample albedo `A_d ≥ 0` multiplying `kd`; `specular`: `A_s ≥ 0`
 ///   multiplying `ks`. Sample `i` is then `ambient + A_d[i] ⊙ diffuse + A_s[i] ⊙ specular`
-///   with the parts of [`Lighting::shade_parts`](crate::Lighting::shade_parts) (the albedo does not touch
+///   with the parts of [`Lighting::shade_parts`] (the albedo does not touch
 ///   `ke + Ia ⊙ ka`); Gouraud interpolates the three parts of its vertices separately and
 ///   flat shading keeps those of its one evaluation, so the texture stays sharp whatever
 ///   the scheme.
@@ -128,6 +120,18 @@ impl<'a> Span<'a> {
     pub fn with_specular(self, specular: SoaRgb<'a>) -> Span<'a> {
         Span { specular: Some(specular), ..self }
     }
+
+    /// Samples `start..end` of every slice (lengths already checked; empty slices otherwise,
+    /// never a panic: `no-panic/` proves the span entry points).
+    fn slice(&self, start: usize, end: usize) -> Span<'a> {
+        let cut = |x: &'a [f32]| x.get(start..end).unwrap_or_default();
+        let c = |s: SoaRgb<'a>| SoaRgb { r: cut(s.r), g: cut(s.g), b: cut(s.b) };
+        Span {
+            bary: Soa3 { x: cut(self.bary.x), y: cut(self.bary.y), z: cut(self.bary.z) },
+            diffuse: self.diffuse.map(c),
+            specular: self.specular.map(c),
+        }
+    }
 }
 
 impl<'a> From<Soa3<'a>> for Span<'a> {
@@ -179,20 +183,6 @@ impl Prepared<'_> {
     /// # Ok::<(), Box<dyn std::error::Error>>(())
     /// ```
     pub fn shade_span<K: PowerKernel>(&self, kernel: &K, span: Span<'_>, out: SoaRgbMut<'_>) -> Result<(), BatchError> {
-        self.shade_span_on(Loop::Auto, kernel, span, out).map(|_| ())
-    }
-
-    /// [`shade_span`](Prepared::shade_span) on a chosen [`Loop`] (Phong shading; flat and
-    /// Gouraud shading use none); `Ok(false)` (after shading with [`Loop::Auto`]) if that
-    /// loop is not available (not part of the stable API).
-    #[doc(hidden)]
-    pub fn shade_span_on<K: PowerKernel>(
-        &self,
-        which: Loop,
-        kernel: &K,
-        span: Span<'_>,
-        out: SoaRgbMut<'_>,
-    ) -> Result<bool, BatchError> {
         check_lengths(&span, &out)?;
         match self {
             Prepared::Flat(f) => {
@@ -200,18 +190,19 @@ impl Prepared<'_> {
                     (None, None) => fill(f.color(), out),
                     _ => flat_textured(&f.parts, &span, out),
                 }
-                Ok(true)
+                Ok(())
             }
             Prepared::Gouraud(g) => {
                 match (span.diffuse, span.specular) {
                     (None, None) => gouraud(g.colors(), span.bary, out),
                     _ => gouraud_textured(&g.parts, &span, out),
                 }
-                Ok(true)
+                Ok(())
             }
             Prepared::Phong(p) => {
+                // The scene prepared once per span, not per chunk.
                 let scene = SceneRef::new(&p.lighting, &p.material, kernel)?;
-                Ok(phong(p, span, out, |s, o| scene.shade_source(which, s, o)))
+                phong(p, span, out, |s, o| scene.shade(s, o))
             }
         }
     }
@@ -244,8 +235,7 @@ impl Prepared<'_> {
             Prepared::Phong(p) => {
                 let kernel = precision.kernel(p.material.shininess());
                 let scene = SceneRef::with_kernel(&p.lighting, &p.material, &kernel)?;
-                phong(p, span, out, |s, o| scene.shade_source(Loop::Auto, s, o));
-                Ok(())
+                phong(p, span, out, |s, o| scene.shade(s, o))
             }
             // The kernel is not used by flat and Gouraud shading.
             _ => self.shade_span(&Exact::new(1.0), span, out),
@@ -295,8 +285,7 @@ impl Prepared<'_> {
         match self {
             Prepared::Phong(p) if same_scene(p, scene) => {
                 check_lengths(&span, &out)?;
-                phong(p, span, out, |s, o| scene.shade_source(Loop::Auto, s, o));
-                Ok(())
+                phong(p, span, out, |s, o| scene.shade(s, o))
             }
             _ => self.shade_span(scene.kernel(), span, out),
         }
@@ -403,6 +392,12 @@ fn check_lengths(span: &Span<'_>, out: &SoaRgbMut<'_>) -> Result<(), BatchError>
     crate::batch::same_lengths(expected, &lengths)
 }
 
+/// Whether the batch loop reads positions: a point (or spot) light, or a local eye.
+fn needs_positions(lighting: &Lighting<'_>) -> bool {
+    matches!(lighting.viewer(), Viewer::Local(_))
+        || lighting.lights().iter().any(|l| matches!(l.source(), Source::Point { .. }))
+}
+
 /// Flat shading: the face colour everywhere.
 fn fill(c: Rgb, out: SoaRgbMut<'_>) {
     out.r.fill(c.r);
@@ -438,6 +433,11 @@ fn textured(ambient: f32, diffuse: f32, specular: f32, a_d: Option<&[f32]>, a_s:
     let d = a_d.map_or(diffuse, |a| at(a, i) * diffuse);
     let s = a_s.map_or(specular, |a| at(a, i) * specular);
     ambient + d + s
+}
+
+/// `x[start..end]` of an output (in range; empty otherwise, never a panic: `no-panic/`).
+fn cut(x: &mut [f32], start: usize, end: usize) -> &mut [f32] {
+    x.get_mut(start..end).unwrap_or_default()
 }
 
 /// Sample `i` of a slice: in range wherever it is called (the lengths are checked first);
@@ -484,19 +484,60 @@ fn gouraud_textured(parts: &[ShadeParts; 3], span: &Span<'_>, out: SoaRgbMut<'_>
     }
 }
 
-/// Phong shading: the span's weights and the triangle's constants straight to the batch
-/// loop, which forms `N` and (where the scene reads them) `P` in registers
-/// ([`Geometry::Triangle`]), the same bits as interpolating them into buffers first.
-/// (Positions are formed only where the scene reads them: the loop drops them otherwise.)
+/// Spans up to this long use buffers of this size instead of [`SPAN_CHUNK`]: zeroing the
+/// 6 KiB of the full-size buffers costs more than shading a few samples (most triangles
+/// of a detailed mesh cover a few dozen pixels).
+const SHORT: usize = 64;
+
+/// Phong shading: interpolate [`SPAN_CHUNK`] normals (and positions if needed) into stack
+/// buffers, then `shade` them through the batch.
 fn phong(
     p: &PhongShading<'_>,
     span: Span<'_>,
     out: SoaRgbMut<'_>,
-    shade: impl FnOnce(Input<'_>, SoaRgbMut<'_>) -> bool,
-) -> bool {
-    let corners = Corners::of(&PhongTriangle::from_parts(p.normals, p.face, p.positions));
-    let geometry = Geometry::Triangle { corners: &corners, bary: span.bary, positions: true };
-    shade(Input { geometry, diffuse: span.diffuse, specular: span.specular }, out)
+    shade: impl FnMut(Samples<'_>, SoaRgbMut<'_>) -> Result<(), BatchError>,
+) -> Result<(), BatchError> {
+    if span.bary.x.len() <= SHORT {
+        phong_chunks::<SHORT>(p, span, out, shade)
+    } else {
+        phong_chunks::<SPAN_CHUNK>(p, span, out, shade)
+    }
+}
+
+/// [`phong`] with buffers of `N` samples.
+fn phong_chunks<const N: usize>(
+    p: &PhongShading<'_>,
+    span: Span<'_>,
+    out: SoaRgbMut<'_>,
+    mut shade: impl FnMut(Samples<'_>, SoaRgbMut<'_>) -> Result<(), BatchError>,
+) -> Result<(), BatchError> {
+    let with_positions = needs_positions(&p.lighting);
+    let mut n = [[0.0_f32; N]; 3];
+    let mut q = [[0.0_f32; N]; 3];
+    let len = span.bary.x.len();
+    let mut start = 0;
+    while start < len {
+        let m = (len - start).min(N);
+        let end = start + m;
+        let chunk = span.slice(start, end);
+        let w = [chunk.bary.x, chunk.bary.y, chunk.bary.z];
+        {
+            let ([nx, ny, nz], [qx, qy, qz]) = (&mut n, &mut q);
+            let q = with_positions.then_some([&mut qx[..m], &mut qy[..m], &mut qz[..m]]);
+            interpolate_chunk(p, w, [&mut nx[..m], &mut ny[..m], &mut nz[..m]], q);
+        }
+        let positions = with_positions.then(|| Soa3 { x: &q[0][..m], y: &q[1][..m], z: &q[2][..m] });
+        let samples = Samples {
+            normals: Soa3 { x: &n[0][..m], y: &n[1][..m], z: &n[2][..m] },
+            positions,
+            diffuse: chunk.diffuse,
+            specular: chunk.specular,
+        };
+        let chunk = SoaRgbMut { r: cut(out.r, start, end), g: cut(out.g, start, end), b: cut(out.b, start, end) };
+        shade(samples, chunk)?;
+        start = end;
+    }
+    Ok(())
 }
 
 /// The normals (and positions if `q` is given) of one chunk, compiled for AVX-512, AVX2 and
@@ -593,7 +634,7 @@ pub(super) fn interpolate_normals(normals: &[Vec3; 3], face: Vec3, w: [&[f32]; 3
 mod tests {
     use super::*;
     use crate::shading::{Scheme, Triangle};
-    use crate::{Light, Lighting, Material, Viewer};
+    use crate::{Light, Material};
 
     /// The span of `N` samples (arrays: these tests also run without `std`).
     fn run<const N: usize>(p: &Prepared<'_>, w: [&[f32; N]; 3]) -> [Rgb; N] {
