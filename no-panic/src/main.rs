@@ -7,9 +7,9 @@
 //! symbol disappear; otherwise the link fails and names the wrapper. Built in release with
 //! fat LTO (see Cargo.toml), so the proof covers phong's code *and* everything it calls:
 //! glam, the std or libm maths, slice iteration over the lights, the CPU dispatch of the
-//! sRGB batch encoders, `PhongShading::interpolate`, the batch shading and the span entry
-//! points. `PhongTriangle::interpolate_many` has a wrapper too, guarded only with
-//! `--features pending` until it is free of bounds checks (see its section below and
+//! sRGB batch encoders, `PhongShading::interpolate`, `PhongTriangle::interpolate_many`, the
+//! batch shading and the span entry points. A wrapper not
+//! yet proved would be guarded only with `--features pending` (none today; see
 //! `find-panics.py`).
 //!
 //! What it proves: for every input (all f32 bit patterns, any slice of lights), these
@@ -222,12 +222,12 @@ fn brdf_sample(b: &phong::brdf::Brdf, n: Vec3, v: Vec3, u: [f32; 2]) -> Option<p
 
 // --- The batch entry points (SoA slices of any lengths, any bits) ----------------------
 //
-// The sRGB batch encoders, `PhongShading::interpolate`, the batch shading entry points (every
-// loop: AVX-512, AVX2, portable; the prepared scene) and the span entry points are proved:
-// their slices are cut with `get` to the lengths the loops check, so no bounds check can
-// panic. `PhongTriangle::interpolate_many` is not yet (`python3 find-panics.py` names its
-// index sites in `interpolate_runs`): its wrapper is guarded only with `--features
-// pending`, a build `.ci/no-panic-check` expects to fail naming exactly it (and the control).
+// The sRGB batch encoders, `PhongShading::interpolate`, `PhongTriangle::interpolate_many`,
+// the batch shading entry points (every loop: AVX-512, AVX2, portable; the prepared scene)
+// and the span entry
+// points are proved: their slices are cut with `get` to the lengths the loops check, so no
+// bounds check can panic. (A wrapper not yet proved is guarded only with `--features
+// pending`, a build `.ci/no-panic-check` expects to fail naming exactly it and the control.)
 
 #[cfg_attr(not(feature = "find-panics"), no_panic)]
 #[cfg_attr(feature = "find-panics", inline(never))]
@@ -303,8 +303,8 @@ fn interpolate(p: &PhongShading<'_>, bary: Soa3<'_>, n: Soa3Mut<'_>, q: Option<S
     p.interpolate(bary, n, q)
 }
 
-#[cfg_attr(all(feature = "pending", not(feature = "find-panics")), no_panic)]
-#[cfg_attr(any(not(feature = "pending"), feature = "find-panics"), inline(never))]
+#[cfg_attr(not(feature = "find-panics"), no_panic)]
+#[cfg_attr(feature = "find-panics", inline(never))]
 fn interpolate_many(
     table: &[PhongTriangle],
     ids: &[u32],
